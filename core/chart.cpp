@@ -173,7 +173,9 @@ void draw_series(plstream& pls, const std::vector<Series>& series, bool log_x, b
     pls.width(1.0);
 }
 
-void draw_legend(plstream& pls, const std::vector<Series>& series) {
+// The legend inside the viewport, at its top right unless told (a 3-D box fills that corner).
+void draw_legend(plstream& pls, const std::vector<Series>& series,
+                 PLINT position = PL_POSITION_TOP | PL_POSITION_RIGHT) {
     std::vector<std::size_t> shown;
     for (std::size_t k = 0; k < series.size(); ++k)
         if (!series[k].label.empty()) shown.push_back(k);
@@ -193,7 +195,7 @@ void draw_legend(plstream& pls, const std::vector<Series>& series) {
     }
     PLFLT width = 0.0, height = 0.0;
     pls.legend(&width, &height, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-               PL_POSITION_TOP | PL_POSITION_RIGHT | PL_POSITION_INSIDE, 0.02, 0.02, 0.08,
+               position | PL_POSITION_INSIDE, 0.02, 0.02, 0.08,
                kBackground, kInk, 1, 0, 0, static_cast<PLINT>(n), opt.data(), 1.0, 0.85, 2.0, 0.0,
                text_colours.data(), text.data(), box_colours.data(), box_patterns.data(),
                box_scales.data(), box_widths.data(), colours.data(), styles.data(), widths.data(),
@@ -244,6 +246,60 @@ void draw_axes(plstream& pls, const std::string& title, const std::string& x_lab
     pls.schr(0.0, 1.2);
     pls.mtex("t", x2 ? 4.6 : 1.5, 0.5, 0.5, title.c_str());
     pls.schr(0.0, 0.95);
+}
+
+// A grid surface z[i*ny + j] over increasing x[i], y[j]: sizes, finite values, log axes > 0.
+void check_grid(const std::string& what, const std::vector<double>& x, const std::vector<double>& y,
+                const std::vector<double>& z, bool log_x, bool log_y) {
+    const std::size_t nx = x.size(), ny = y.size();
+    if (nx < 2 || ny < 2 || z.size() != nx * ny) {
+        throw Error("write_chart: " + what + " needs at least 2 x and 2 y grid values and nx*ny = " +
+                    std::to_string(nx) + "*" + std::to_string(ny) + " z values, got " +
+                    std::to_string(z.size()));
+    }
+    check_values(x, log_x, "x");
+    check_values(y, log_y, "y");
+    check_values(z, false, "z");
+    for (const auto* grid : {&x, &y}) {
+        if (!std::is_sorted(grid->begin(), grid->end(), std::less_equal<>())) {
+            throw Error("write_chart: " + what + " grid values must increase strictly");
+        }
+    }
+}
+
+// The z range of a grid, widened when flat so that a colour scale and an axis can be drawn.
+std::pair<double, double> height_range(const std::vector<double>& z) {
+    const auto [lo_it, hi_it] = std::minmax_element(z.begin(), z.end());
+    double lo = *lo_it, hi = *hi_it;
+    if (hi - lo <= 1e-12 * std::max(1.0, std::abs(hi))) {
+        lo -= 0.5;
+        hi += 0.5;
+    }
+    return {lo, hi};
+}
+
+// Colour map 1: dark blue through teal and green to yellow (viridis-like, prints in grey).
+void set_height_colours(plstream& pls) {
+    const std::array<PLFLT, 5> at{0.0, 0.25, 0.5, 0.75, 1.0};
+    const std::array<PLFLT, 5> r{0.267, 0.230, 0.128, 0.369, 0.993};
+    const std::array<PLFLT, 5> g{0.005, 0.322, 0.567, 0.789, 0.906};
+    const std::array<PLFLT, 5> b{0.329, 0.546, 0.551, 0.383, 0.144};
+    pls.scmap1l(true, 5, at.data(), r.data(), g.data(), b.data(), nullptr);
+}
+
+// A colour bar on the right of the viewport: shaded in steps at `values` (PL_COLORBAR_SHADE) or
+// a continuous gradient between values[0] and values[1] (PL_COLORBAR_GRADIENT).
+void draw_colour_bar(plstream& pls, PLINT kind, const std::string& label, std::vector<PLFLT> values) {
+    pls.col0(kInk);
+    PLFLT width = 0.0, height = 0.0;
+    std::array<PLINT, 1> label_opts{PL_COLORBAR_LABEL_RIGHT}, sub_ticks{0},
+        n_values{static_cast<PLINT>(values.size())};
+    std::array<PLFLT, 1> ticks{0.0};
+    const std::array<const char*, 1> labels{label.c_str()}, axis_opts{"bcvtm"};
+    const std::array<const PLFLT*, 1> value_rows{values.data()};
+    pls.colorbar(&width, &height, kind, PL_POSITION_RIGHT | PL_POSITION_OUTSIDE, 0.03, 0.0, 0.035,
+                 0.8, kBackground, kInk, 1, 0.0, 0.0, kInk, 0.5, 1, label_opts.data(), labels.data(), 1,
+                 axis_opts.data(), ticks.data(), sub_ticks.data(), n_values.data(), value_rows.data());
 }
 
 }  // namespace
@@ -310,32 +366,15 @@ void write_chart(const LineChart& chart, const std::filesystem::path& file) {
 void write_chart(const ContourChart& chart, const std::filesystem::path& file) {
     driver_for(file);
     const std::size_t nx = chart.x.size(), ny = chart.y.size();
-    if (nx < 2 || ny < 2 || chart.z.size() != nx * ny) {
-        throw Error("write_chart: contour '" + chart.title + "' needs at least 2 x and 2 y grid values and nx*ny = " +
-                    std::to_string(nx) + "*" + std::to_string(ny) + " z values, got " +
-                    std::to_string(chart.z.size()));
-    }
     if (chart.levels < 2) {
         throw Error("write_chart: contour '" + chart.title + "' needs levels >= 2, got " +
                     std::to_string(chart.levels));
     }
-    check_values(chart.x, chart.log_x, "x");
-    check_values(chart.y, chart.log_y, "y");
-    check_values(chart.z, false, "z");
-    for (const auto* grid : {&chart.x, &chart.y}) {
-        if (!std::is_sorted(grid->begin(), grid->end(), std::less_equal<>())) {
-            throw Error("write_chart: contour '" + chart.title + "' grid values must increase strictly");
-        }
-    }
+    check_grid("contour '" + chart.title + "'", chart.x, chart.y, chart.z, chart.log_x, chart.log_y);
     check_series(chart.points, chart.log_x, chart.log_y);
 
     std::vector<double> gx = to_axis(chart.x, chart.log_x), gy = to_axis(chart.y, chart.log_y);
-    const auto [z_lo_it, z_hi_it] = std::minmax_element(chart.z.begin(), chart.z.end());
-    double z_lo = *z_lo_it, z_hi = *z_hi_it;
-    if (z_hi - z_lo <= 1e-12 * std::max(1.0, std::abs(z_hi))) {
-        z_lo -= 0.5;
-        z_hi += 0.5;
-    }
+    const auto [z_lo, z_hi] = height_range(chart.z);
     std::vector<PLFLT> edges(static_cast<std::size_t>(chart.levels) + 1);
     for (std::size_t k = 0; k < edges.size(); ++k) edges[k] = z_lo + (z_hi - z_lo) * k / chart.levels;
     std::vector<const PLFLT*> rows(nx);
@@ -346,12 +385,7 @@ void write_chart(const ContourChart& chart, const std::filesystem::path& file) {
     std::lock_guard<std::mutex> lock(plplot_mutex());
     {
         ChartStream pls(file);
-        // Colour map 1: dark blue through teal and green to yellow (viridis-like, prints in grey).
-        const std::array<PLFLT, 5> at{0.0, 0.25, 0.5, 0.75, 1.0};
-        const std::array<PLFLT, 5> r{0.267, 0.230, 0.128, 0.369, 0.993};
-        const std::array<PLFLT, 5> g{0.005, 0.322, 0.567, 0.789, 0.906};
-        const std::array<PLFLT, 5> b{0.329, 0.546, 0.551, 0.383, 0.144};
-        pls->scmap1l(true, 5, at.data(), r.data(), g.data(), b.data(), nullptr);
+        set_height_colours(*pls);
         pls->vpor(0.11, 0.80, 0.12, 0.91);
         pls->wind(xr.first, xr.second, yr.first, yr.second);
         pls->shades(rows.data(), static_cast<PLINT>(nx), static_cast<PLINT>(ny), nullptr, xr.first,
@@ -367,19 +401,82 @@ void write_chart(const ContourChart& chart, const std::filesystem::path& file) {
         pls->schr(0.0, 0.95);
         draw_series(*pls, chart.points, chart.log_x, chart.log_y);
         draw_legend(*pls, chart.points);
+        draw_colour_bar(*pls, PL_COLORBAR_SHADE | PL_COLORBAR_SHADE_LABEL, chart.z_label, edges);
+    }
+    check_written(file);
+}
 
+void write_chart(const SurfaceChart& chart, const std::filesystem::path& file) {
+    driver_for(file);
+    const std::string what = "surface '" + chart.title + "'";
+    check_grid(what, chart.x, chart.y, chart.z, chart.log_x, chart.log_y);
+    if (!(chart.altitude >= 0.0 && chart.altitude <= 90.0) ||
+        !(chart.azimuth >= -360.0 && chart.azimuth <= 360.0)) {
+        std::ostringstream os;
+        os << "write_chart: " << what << " view altitude " << chart.altitude << " and azimuth "
+           << chart.azimuth << " (degrees) must be in 0..90 and -360..360";
+        throw Error(os.str());
+    }
+    for (const Points3& p : chart.points) {
+        const std::string name = "points '" + p.label + "'";
+        if (p.x.empty() || p.x.size() != p.y.size() || p.x.size() != p.z.size()) {
+            throw Error("write_chart: " + name + " have " + std::to_string(p.x.size()) + " x, " +
+                        std::to_string(p.y.size()) + " y and " + std::to_string(p.z.size()) +
+                        " z values; give the same, non-zero number");
+        }
+        if (p.color < -1 || p.color >= kSeriesColours) {
+            throw Error("write_chart: " + name + " have colour " + std::to_string(p.color) +
+                        "; use -1 (automatic) or a palette index 0.." + std::to_string(kSeriesColours - 1));
+        }
+        check_values(p.x, chart.log_x, name + " x");
+        check_values(p.y, chart.log_y, name + " y");
+        check_values(p.z, false, name + " z");
+    }
+
+    const std::size_t nx = chart.x.size(), ny = chart.y.size();
+    const std::vector<double> gx = to_axis(chart.x, chart.log_x), gy = to_axis(chart.y, chart.log_y);
+    // The colours span the surface; the box also holds the markers (a computed value may lie
+    // off the fitted surface).
+    const auto [z_lo, z_hi] = height_range(chart.z);
+    double box_lo = z_lo, box_hi = z_hi;
+    for (const Points3& p : chart.points) {
+        box_lo = std::min(box_lo, *std::min_element(p.z.begin(), p.z.end()));
+        box_hi = std::max(box_hi, *std::max_element(p.z.begin(), p.z.end()));
+    }
+    std::vector<const PLFLT*> rows(nx);
+    for (std::size_t i = 0; i < nx; ++i) rows[i] = chart.z.data() + i * ny;
+    // Markers drawn as Series for the legend (label, colour, symbol).
+    std::vector<Series> legend;
+    for (const Points3& p : chart.points) legend.push_back({p.label, {}, {}, LineStyle::Points, p.color});
+    const std::string x_opt = chart.log_x ? "bnstul" : "bnstu", y_opt = chart.log_y ? "bnstul" : "bnstu";
+
+    std::lock_guard<std::mutex> lock(plplot_mutex());
+    {
+        ChartStream pls(file);
+        set_height_colours(*pls);
+        pls->vpor(0.02, 0.84, 0.03, 0.92);
+        // Fits the box as plw3d projects it at the default view, with room for the legend below.
+        pls->wind(-1.0, 1.0, -0.75, 1.2);
+        pls->w3d(1.0, 1.0, 1.0, gx.front(), gx.back(), gy.front(), gy.back(), box_lo, box_hi,
+                 chart.altitude, chart.azimuth);
         pls->col0(kInk);
-        PLFLT width = 0.0, height = 0.0;
-        std::array<PLINT, 1> label_opts{PL_COLORBAR_LABEL_RIGHT}, sub_ticks{0},
-            n_values{static_cast<PLINT>(edges.size())};
-        std::array<PLFLT, 1> ticks{0.0};
-        const std::array<const char*, 1> labels{chart.z_label.c_str()}, axis_opts{"bcvtm"};
-        const std::array<const PLFLT*, 1> values{edges.data()};
-        pls->colorbar(&width, &height, PL_COLORBAR_SHADE | PL_COLORBAR_SHADE_LABEL,
-                      PL_POSITION_RIGHT | PL_POSITION_OUTSIDE, 0.03, 0.0, 0.035, 0.8, kBackground,
-                      kInk, 1, 0.0, 0.0, kInk, 0.5, 1, label_opts.data(), labels.data(), 1,
-                      axis_opts.data(), ticks.data(), sub_ticks.data(), n_values.data(),
-                      values.data());
+        pls->box3(x_opt.c_str(), chart.x_label.c_str(), 0.0, 0, y_opt.c_str(), chart.y_label.c_str(), 0.0, 0,
+                  "bdfnstu", chart.z_label.c_str(), 0.0, 0);
+        pls->surf3d(gx.data(), gy.data(), rows.data(), static_cast<PLINT>(nx), static_cast<PLINT>(ny),
+                    MAG_COLOR, nullptr, 0);
+        for (std::size_t k = 0; k < chart.points.size(); ++k) {
+            const Points3& p = chart.points[k];
+            const std::vector<double> px = to_axis(p.x, chart.log_x), py = to_axis(p.y, chart.log_y);
+            pls->col0(colour_of(legend[k], k));
+            pls->schr(0.0, 0.6);
+            pls->string3(static_cast<PLINT>(px.size()), px.data(), py.data(), p.z.data(), kMarker);
+        }
+        pls->schr(0.0, 1.2);
+        pls->col0(kInk);
+        pls->mtex("t", 1.5, 0.5, 0.5, chart.title.c_str());
+        pls->schr(0.0, 0.95);
+        draw_legend(*pls, legend, PL_POSITION_BOTTOM | PL_POSITION_RIGHT);
+        draw_colour_bar(*pls, PL_COLORBAR_GRADIENT, chart.z_label, {z_lo, z_hi});
     }
     check_written(file);
 }

@@ -62,6 +62,28 @@ struct ContourChart {
     std::vector<Series> points; ///< markers (e.g. design points, an optimum)
 };
 
+/// Markers at 3-D data positions (e.g. the design points at their computed values, an optimum).
+struct Points3 {
+    std::string label;          ///< legend text ("" for none)
+    std::vector<double> x, y, z;
+    int color = -1;             ///< palette index 0..9 as for Series; -1 picks by position
+};
+
+/// A shaded 3-D surface of z over a grid (PLplot plsurf3d, coloured by height with a colour bar),
+/// with optional markers. On a log axis the grid and the markers are given in real values and
+/// plotted in log10, the ticks labelled 10^k (plbox3's "l" option labels only; PLplot has no log
+/// transform in 3-D).
+struct SurfaceChart {
+    std::string title, x_label, y_label, z_label;
+    std::vector<double> x;      ///< nx grid values, increasing
+    std::vector<double> y;      ///< ny grid values, increasing
+    std::vector<double> z;      ///< nx*ny values, z[i*ny + j] at (x[i], y[j]) (as ContourChart)
+    bool log_x = false, log_y = false;
+    std::vector<Points3> points;
+    double altitude = 30.0;     ///< viewing elevation above the x-y plane (degrees, 0..90)
+    double azimuth = 45.0;      ///< rotation of the view about the z axis (degrees, -360..360)
+};
+
 /// Writes the chart; the format comes from the extension (.svg: PLplot's "svg" driver, .png:
 /// "pngcairo", 1000 x 700 px, white background). Text may use PLplot escapes (#u superscript,
 /// #d subscript). Throws Error for another extension, empty, mismatched or non-finite data,
@@ -69,5 +91,7 @@ struct ContourChart {
 /// cannot be written.
 void write_chart(const LineChart& chart, const std::filesystem::path& file);
 void write_chart(const ContourChart& chart, const std::filesystem::path& file);
+/// Also an Error for a view angle out of range or markers off a log axis.
+void write_chart(const SurfaceChart& chart, const std::filesystem::path& file);
 
 }  // namespace crushpad::core

@@ -46,12 +46,18 @@ std::vector<SurrogateSpec> default_surrogates() {
             SurrogateSpec::gaussian_process(matern)};
 }
 
-SurrogateSelection select_surrogate(const TrainingData& data,
-                                    const std::vector<SurrogateSpec>& candidates) {
+SurrogateSelection select_surrogate(const TrainingData& data, const std::vector<SurrogateSpec>& candidates,
+                                    const SelectionOptions& options) {
+    const bool k_fold = options.folds != 0;
+    if (k_fold) assign_folds(static_cast<int>(data.x.rows()), options.folds, options.seed);  // checks folds
     SurrogateSelection selection;
     for (const auto& spec : candidates) {
         try {
-            selection.fitted.push_back(fit_surrogate(data, spec));
+            auto fit = fit_surrogate(data, spec);
+            CrossValidation score = k_fold ? k_fold_cross_validation(data, spec, options.folds, options.seed)
+                                           : fit->cross_validation();
+            selection.fitted.push_back(std::move(fit));
+            selection.scores.push_back(std::move(score));
         } catch (const Error& e) {
             selection.skipped.emplace_back(e.what());
         }
@@ -60,9 +66,7 @@ SurrogateSelection select_surrogate(const TrainingData& data,
         throw Error("no surrogate could be fitted to '" + data.response +
                     "': " + (selection.skipped.empty() ? std::string("no candidates") : selection.skipped.front()));
     for (std::size_t k = 1; k < selection.fitted.size(); ++k)
-        if (selection.fitted[k]->cross_validation().rmse <
-            selection.fitted[selection.best]->cross_validation().rmse)
-            selection.best = k;
+        if (selection.scores[k].rmse < selection.scores[selection.best].rmse) selection.best = k;
     return selection;
 }
 

@@ -182,6 +182,44 @@ TEST_F(ChartTest, ContourWithColourBarAndMarkers) {
     EXPECT_EQ(read(dir_ / "surface.png").substr(1, 3), "PNG");
 }
 
+SurfaceChart bowl_surface() {
+    SurfaceChart c;
+    c.title = "HIC over yield stress and modulus";
+    c.x_label = "yield stress (kPa)";
+    c.y_label = "modulus (Pa)";
+    c.z_label = "HIC";
+    for (int i = 0; i < 25; ++i) c.x.push_back(5.0 + i);
+    for (int j = 0; j < 21; ++j) c.y.push_back(1e6 * std::pow(10.0, 0.1 * j));
+    for (double x : c.x)
+        for (double y : c.y) c.z.push_back(600 + 0.8 * std::pow(x - 18, 2) + 300 * std::pow(std::log10(y / 1e7), 2));
+    c.log_y = true;
+    // A computed value above the fitted surface's range: the box must hold it.
+    c.points = {{"design points", {10, 20, 28}, {2e6, 1e7, 8e7}, {700, 640, 1200}, 1},
+                {"minimum", {18}, {1e7}, {600}, 3}};
+    return c;
+}
+
+TEST_F(ChartTest, SurfaceWithMarkersToSvgAndPng) {
+    const SurfaceChart c = bowl_surface();
+    write_chart(c, dir_ / "surface3d.svg");
+    write_chart(c, dir_ / "surface3d.png");
+    const std::string svg = read(dir_ / "surface3d.svg");
+    ASSERT_GT(svg.size(), 20000u);  // 24 x 20 shaded facets, not an empty frame
+    EXPECT_TRUE(well_formed_xml(svg));
+    const std::string texts = svg_texts(svg);
+    for (const char* text : {"HIC over yield stress and modulus\n", "yield stress (kPa)\n", "modulus (Pa)\n",
+                             "HIC\n", "design points\n", "minimum\n"})
+        EXPECT_NE(texts.find(text), std::string::npos) << text << " not in\n" << texts;
+    const std::string png = read(dir_ / "surface3d.png");
+    ASSERT_GT(png.size(), 1000u);
+    EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+    SurfaceChart turned = c;
+    turned.altitude = 60.0;
+    turned.azimuth = -120.0;
+    write_chart(turned, dir_ / "turned.svg");
+    EXPECT_NE(read(dir_ / "turned.svg"), svg);  // the view angles reach PLplot
+}
+
 TEST_F(ChartTest, ChartsFromSeveralThreadsAreSerialised) {
     std::vector<std::thread> threads;
     for (int k = 0; k < 4; ++k) {
@@ -240,6 +278,24 @@ TEST_F(ChartTest, BadInputIsAnError) {
     c.levels = 5;
     c.x = {2, 1};
     expect_error([&] { write_chart(c, dir_ / "c.svg"); }, "grid values must increase strictly");
+    SurfaceChart surface = bowl_surface();
+    surface.z.pop_back();
+    expect_error([&] { write_chart(surface, dir_ / "s.svg"); }, "nx*ny = 25*21 z values, got 524");
+    surface = bowl_surface();
+    surface.altitude = 95.0;
+    expect_error([&] { write_chart(surface, dir_ / "s.svg"); }, "altitude 95 and azimuth 45 (degrees) must be in");
+    surface = bowl_surface();
+    surface.points[0].z.pop_back();
+    expect_error([&] { write_chart(surface, dir_ / "s.svg"); }, "have 3 x, 3 y and 2 z values");
+    surface = bowl_surface();
+    surface.points[1].y[0] = -1.0;
+    expect_error([&] { write_chart(surface, dir_ / "s.svg"); }, "is not > 0 on a log axis");
+    surface = bowl_surface();
+    surface.points[1].color = 10;
+    expect_error([&] { write_chart(surface, dir_ / "s.svg"); }, "palette index 0..9");
+    surface = bowl_surface();
+    surface.y[3] = surface.y[2];
+    expect_error([&] { write_chart(surface, dir_ / "s.svg"); }, "surface 'HIC over yield stress and modulus' grid values");
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // Response surfaces: exact recovery, closed-form leave-one-out against brute-force refitting,
-// kriging on Branin, gradients against finite differences, selection and grids.
+// kriging on Branin, k-fold cross-validation, gradients against finite differences, selection
+// and grids.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -216,6 +217,103 @@ TEST(Surrogates, SelectionKeepsTheSmallestLeaveOneOutErrorAndSaysWhatItSkipped) 
     for (const auto& s : all.fitted)
         EXPECT_LE(all.best_surrogate().cross_validation().rmse, s->cross_validation().rmse);
     EXPECT_EQ(all.best_surrogate().name().rfind("kriging", 0), 0u) << all.best_surrogate().name();
+}
+
+TEST(KFold, FoldsAreBalancedAndReproducibleFromTheSeed) {
+    const std::vector<int> a = assign_folds(23, 5, 7);
+    ASSERT_EQ(a.size(), 23u);
+    std::vector<int> sizes(5, 0);
+    for (int f : a) {
+        ASSERT_GE(f, 0);
+        ASSERT_LT(f, 5);
+        ++sizes[static_cast<std::size_t>(f)];
+    }
+    for (int size : sizes) EXPECT_TRUE(size == 4 || size == 5) << size;  // 23 = 3*5 + 2*4
+    EXPECT_EQ(assign_folds(23, 5, 7), a);
+    EXPECT_NE(assign_folds(23, 5, 8), a);
+    EXPECT_THROW(assign_folds(23, 1, 7), Error);
+    EXPECT_THROW(assign_folds(23, 24, 7), Error);
+
+    const auto f = box3();
+    const TrainingData data = sample(f, latin_hypercube(f, 23, 8), smooth3, 0.05);
+    const auto spec = SurrogateSpec::polynomial(PolynomialOrder::Quadratic);
+    const CrossValidation first = k_fold_cross_validation(data, spec, 5, 7);
+    EXPECT_EQ(first.method, "5-fold");
+    EXPECT_EQ(k_fold_cross_validation(data, spec, 5, 7).predicted, first.predicted);  // bit for bit
+    EXPECT_NE(k_fold_cross_validation(data, spec, 5, 8).predicted, first.predicted);
+}
+
+TEST(KFold, WithOneFoldPerPointItIsTheClosedFormLeaveOneOut) {
+    const auto f = box3();
+    const TrainingData data = sample(f, latin_hypercube(f, 22, 8), smooth3, 0.05);
+    for (auto order : {PolynomialOrder::Linear, PolynomialOrder::Interaction, PolynomialOrder::Quadratic}) {
+        const PolynomialSurface fit(data, order);
+        const CrossValidation cv = k_fold_cross_validation(data, SurrogateSpec::polynomial(order), 22, 3);
+        const double worst = (cv.predicted - fit.cross_validation().predicted).cwiseAbs().maxCoeff();
+        EXPECT_LT(worst, 1e-10) << to_string(order);
+        EXPECT_NEAR(cv.rmse, fit.loo_rmse(), 1e-10) << to_string(order);
+        RecordProperty("kfold_n_vs_hat_matrix_loo_" + to_string(order), scientific(worst));
+    }
+}
+
+TEST(KFold, AQuadraticPredictsExactQuadraticDataOnEveryFold) {
+    const auto f = log_pair();
+    const TrainingData data = sample(f, latin_hypercube(f, 20, 4), quadratic_in_log);
+    const CrossValidation cv = k_fold_cross_validation(data, SurrogateSpec::polynomial(PolynomialOrder::Quadratic), 5);
+    EXPECT_LT(cv.max_error, 1e-10);
+    // A linear model cannot: its 5-fold error is the curvature it misses.
+    EXPECT_GT(k_fold_cross_validation(data, SurrogateSpec::polynomial(PolynomialOrder::Linear), 5).rmse, 0.1);
+}
+
+TEST(KFold, KrigingFiveFoldOnBraninWith30PointsIsWithin5PercentOfTheRange) {
+    const auto f = branin_box();
+    const TrainingData data = sample(f, maximin_latin_hypercube(f, 30, 21), branin);
+    const CrossValidation quadratic =
+        k_fold_cross_validation(data, SurrogateSpec::polynomial(PolynomialOrder::Quadratic), 5);
+    RecordProperty("branin_5fold_percent_quadratic", std::to_string(100.0 * quadratic.relative_rmse));
+    for (auto kernel : {KrigingKernel::Gaussian, KrigingKernel::Matern52}) {
+        KrigingOptions options;
+        options.kernel = kernel;
+        const CrossValidation kriging = k_fold_cross_validation(data, SurrogateSpec::gaussian_process(options), 5);
+        RecordProperty(kernel == KrigingKernel::Gaussian ? "branin_5fold_percent_gaussian" : "branin_5fold_percent_matern",
+                       std::to_string(100.0 * kriging.relative_rmse));
+        // Each fit sees 24 of the 30 points and re-estimates theta, a harder test than the
+        // leave-one-out with theta kept; the 5% of the range holds for it too (2.5% Gaussian,
+        // 4.0% Matern with seed 1; 1.4-3.7% and 2.6-4.1% over seeds 1-10), far below the quadratic
+        // (18%), which cannot follow Branin's valleys.
+        EXPECT_LT(kriging.relative_rmse, 0.05) << kriging.rmse;
+        EXPECT_LT(kriging.rmse, 0.3 * quadratic.rmse);
+    }
+}
+
+TEST(Surrogates, SelectionByKFoldRanksByTheRefittedError) {
+    const auto f = branin_box();
+    const TrainingData data = sample(f, maximin_latin_hypercube(f, 30, 21), branin);
+    const SurrogateSelection loo = select_surrogate(data);
+    ASSERT_EQ(loo.scores.size(), loo.fitted.size());
+    for (std::size_t k = 0; k < loo.fitted.size(); ++k)
+        EXPECT_EQ(loo.scores[k].rmse, loo.fitted[k]->cross_validation().rmse);
+    SelectionOptions options;
+    options.folds = 5;
+    options.seed = 11;
+    const SurrogateSelection five = select_surrogate(data, default_surrogates(), options);
+    ASSERT_EQ(five.fitted.size(), 7u);
+    ASSERT_EQ(five.scores.size(), 7u);
+    for (std::size_t k = 0; k < five.fitted.size(); ++k) {
+        EXPECT_EQ(five.scores[k].method, "5-fold");
+        EXPECT_LE(five.scores[five.best].rmse, five.scores[k].rmse);
+    }
+    EXPECT_EQ(five.best_surrogate().name().rfind("kriging", 0), 0u) << five.best_surrogate().name();
+    // A cubic (10 terms) fits 12 points but not the 9 or 10 of a 5-fold training set: skipped.
+    const SurrogateSelection few = select_surrogate(sample(f, latin_hypercube(f, 12, 1), branin),
+                                                    {SurrogateSpec::polynomial(PolynomialOrder::Quadratic),
+                                                     SurrogateSpec::polynomial(PolynomialOrder::Cubic)},
+                                                    options);
+    ASSERT_EQ(few.fitted.size(), 1u);
+    ASSERT_EQ(few.skipped.size(), 1u);
+    EXPECT_NE(few.skipped[0].find("5-fold cross-validation of 'y': fold"), std::string::npos) << few.skipped[0];
+    options.folds = 31;
+    EXPECT_THROW(select_surrogate(data, default_surrogates(), options), Error);
 }
 
 TEST(Surrogates, GridOverTwoInputsWithLogSpacing) {

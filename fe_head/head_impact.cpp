@@ -155,6 +155,7 @@ Model build_head_impact_model(const HeadImpactSpec& spec) {
     model.controls.bulk_viscosity_linear = s.bulk_viscosity_linear;
     model.controls.bulk_viscosity_quadratic = s.bulk_viscosity_quadratic;
     model.controls.min_time_step = s.min_time_step;
+    model.controls.mass_scaling_time_step = s.mass_scaling_time_step;
     model.contact.penalty_scale = s.penalty_scale;
     model.contact.friction = s.friction;
     return model;
@@ -190,7 +191,7 @@ HeadImpactResult run_head_impact(const HeadImpactSpec& spec) {
 
     std::vector<Sample> samples;       // at k dt_out
     std::vector<double> half_v[3];     // head velocity at (k + 1/2) dt_out
-    std::vector<double> e_kin, e_int, e_hg, e_con, e_pl, steps;
+    std::vector<double> e_kin, e_int, e_hg, e_con, e_pl, e_ms, steps;
     Sample prev;
     for (int d = 0; d < 3; ++d) {
         prev.x[d] = model.impactor->position[static_cast<std::size_t>(d)];
@@ -222,6 +223,7 @@ HeadImpactResult run_head_impact(const HeadImpactSpec& spec) {
             e_hg.push_back(sym * e.hourglass);
             e_con.push_back(sym * e.contact);
             e_pl.push_back(sym * e.plastic_work);
+            e_ms.push_back(sym * e.mass_scaling);
             steps.push_back(solver.time_step());
             next_sample = static_cast<double>(samples.size()) * dt_out;
         }
@@ -287,9 +289,10 @@ HeadImpactResult run_head_impact(const HeadImpactSpec& spec) {
     r.energy_hourglass = series("energy_hourglass", "J", [&](std::size_t k) { return e_hg[k]; });
     r.energy_contact = series("energy_contact", "J", [&](std::size_t k) { return e_con[k]; });
     r.energy_plastic = series("energy_plastic", "J", [&](std::size_t k) { return e_pl[k]; });
+    r.energy_mass_scaling = series("energy_mass_scaling", "J", [&](std::size_t k) { return e_ms[k]; });
     const double e0 = e_kin[0];
     r.energy_error = series("energy_error", "1", [&](std::size_t k) {
-        return std::abs(e_kin[k] + e_int[k] + e_hg[k] + e_con[k] - e0) / e0;
+        return std::abs(e_kin[k] + e_int[k] + e_hg[k] + e_con[k] + e_ms[k] - e0) / e0;
     });
     r.time_step = series("time_step", "s", [&](std::size_t k) { return steps[k]; });
 
@@ -307,6 +310,7 @@ HeadImpactResult run_head_impact(const HeadImpactSpec& spec) {
     r.permanent_set = thickness - solver.nodes().z[face_node];
     r.max_energy_error = r.energy_error.max();
     r.hourglass_share = e_int[n - 1] > 0.0 ? e_hg[n - 1] / e_int[n - 1] : 0.0;
+    r.added_mass = sym * solver.added_mass();
     r.cycles = solver.cycles();
     r.end_time = solver.time();
     r.elements = model.mesh.num_elements();
@@ -326,6 +330,13 @@ HeadImpactResult run_head_impact(const HeadImpactSpec& spec) {
         r.warnings.push_back("the energy balance is off by up to " +
                              num(100 * r.max_energy_error, 2) +
                              "% (> 5%): lower solver.time_step_safety or refine the mesh");
+    // The added mass rides mostly in the crushed foam under the head, moving with it: beyond a few
+    // per cent of the head's mass it changes the head's deceleration.
+    if (r.added_mass > 0.02 * h.mass)
+        r.warnings.push_back("mass scaling added " + num(r.added_mass) + " kg (" +
+                             num(100 * r.added_mass / h.mass, 2) + "% of the head mass, > 2%): "
+                             "lower solver.mass_scaling_time_step or coarsen the mesh through the "
+                             "thickness");
     if (!touched)
         r.warnings.push_back("the head never touched the padding before the end time");
     else if (separated_at < 0.0)
@@ -340,7 +351,7 @@ std::vector<const core::TimeSeries*> HeadImpactResult::histories() const {
     return {&head_dx,        &head_dy,         &head_dz,          &head_vx,       &head_vy,
             &head_vz,        &head_v,          &head_ax,          &head_ay,       &head_az,
             &head_a,         &head_a_unfiltered, &contact_force,  &crush,         &energy_kinetic,
-            &energy_internal, &energy_hourglass, &energy_contact, &energy_plastic, &energy_error,
+            &energy_internal, &energy_hourglass, &energy_contact, &energy_plastic, &energy_mass_scaling, &energy_error,
             &time_step};
 }
 

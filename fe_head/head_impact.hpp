@@ -74,6 +74,9 @@ struct SolverSpec {
     double penalty_scale = 1.0;       ///< (0, 10] [penalty_scale]
     double friction = 0.0;            ///< Coulomb, [0, 1] [friction]
     double min_time_step = 1e-9;      ///< s, > 0 [min_time_step]
+    /// Selective mass scaling: the smallest step crushed elements may set, s, >= 0 (0 = off)
+    /// [mass_scaling_time_step]
+    double mass_scaling_time_step = 0.0;
 };
 
 struct OutputSpec {
@@ -110,6 +113,7 @@ struct HeadImpactResult {
     core::TimeSeries crush;                      ///< head depth below the undeformed face, m (>= 0)
     core::TimeSeries energy_kinetic, energy_internal, energy_hourglass, energy_contact,
         energy_plastic;                          ///< J
+    core::TimeSeries energy_mass_scaling;        ///< kinetic energy given to added mass, J
     core::TimeSeries energy_error;               ///< |E(t) - E(0)| / E(0), fraction
     core::TimeSeries time_step;                  ///< s
 
@@ -121,6 +125,7 @@ struct HeadImpactResult {
     double permanent_set = 0.0;         ///< depth of the face node at the impact point at the end, m
     double max_energy_error = 0.0;      ///< fraction
     double hourglass_share = 0.0;       ///< hourglass / internal energy at the end, fraction
+    double added_mass = 0.0;            ///< by mass scaling, full model, kg
     std::size_t cycles = 0;
     double wall_time = 0.0;             ///< s
     double end_time = 0.0;              ///< simulated time reached, s

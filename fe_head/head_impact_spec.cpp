@@ -137,6 +137,9 @@ void validate(const HeadImpactSpec& spec) {
             "the friction coefficient must be in [0, 1]");
     require(s.min_time_step > 0.0, "solver.min_time_step", s.min_time_step,
             "the time-step threshold must be > 0 s");
+    require(s.mass_scaling_time_step >= 0.0 && s.mass_scaling_time_step <= 1e-3,
+            "solver.mass_scaling_time_step", s.mass_scaling_time_step,
+            "the mass-scaling step must be in [0, 1e-3] s (0: off)");
 
     const OutputSpec& o = spec.output;
     require(o.cfc >= 0.0, "output.cfc", o.cfc, "the CFC class must be >= 0 (0: unfiltered)");

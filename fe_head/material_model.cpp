@@ -1,5 +1,7 @@
 #include "fe_head/material_model.hpp"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 
 namespace crushpad::fe {
@@ -48,44 +50,37 @@ MaterialModel compile(const Material& material) {
 }
 
 void symmetric_eigen(const double s[6], double ev[3], double v[3][3]) {
-    double a[3][3] = {{s[0], s[3], s[5]}, {s[3], s[1], s[4]}, {s[5], s[4], s[2]}};
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j) v[i][j] = (i == j) ? 1.0 : 0.0;
-    const double scale = std::abs(a[0][0]) + std::abs(a[1][1]) + std::abs(a[2][2]) +
-                         std::abs(a[0][1]) + std::abs(a[1][2]) + std::abs(a[0][2]);
-    for (int sweep = 0; sweep < 12; ++sweep) {
-        const double off = std::abs(a[0][1]) + std::abs(a[1][2]) + std::abs(a[0][2]);
-        if (off <= 1e-15 * scale) break;
-        for (int p = 0; p < 2; ++p) {
-            for (int q = p + 1; q < 3; ++q) {
-                if (a[p][q] == 0.0) continue;
-                const double theta = (a[q][q] - a[p][p]) / (2.0 * a[p][q]);
-                const double t = (theta >= 0.0 ? 1.0 : -1.0) /
-                                 (std::abs(theta) + std::sqrt(theta * theta + 1.0));
-                const double c = 1.0 / std::sqrt(t * t + 1.0);
-                const double sn = t * c;
-                for (int k = 0; k < 3; ++k) {  // A <- A J (columns p, q)
-                    const double akp = a[k][p], akq = a[k][q];
-                    a[k][p] = c * akp - sn * akq;
-                    a[k][q] = sn * akp + c * akq;
-                }
-                for (int k = 0; k < 3; ++k) {  // A <- J^T A (rows p, q)
-                    const double apk = a[p][k], aqk = a[q][k];
-                    a[p][k] = c * apk - sn * aqk;
-                    a[q][k] = sn * apk + c * aqk;
-                }
-                for (int k = 0; k < 3; ++k) {
-                    const double vkp = v[k][p], vkq = v[k][q];
-                    v[k][p] = c * vkp - sn * vkq;
-                    v[k][q] = sn * vkp + c * vkq;
-                }
-            }
-        }
+    // Eigen's closed form (trigonometric eigenvalues, eigenvectors by cross products): a fixed
+    // ~100 flops, where a Jacobi sweep costs several square roots per rotation. It is called for
+    // every foam element at yield, every cycle.
+    Eigen::Matrix3d a;
+    a << s[0], s[3], s[5], s[3], s[1], s[4], s[5], s[4], s[2];
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+    solver.computeDirect(a);
+    const Eigen::Vector3d& lam = solver.eigenvalues();
+    const Eigen::Matrix3d& vec = solver.eigenvectors();
+    for (int i = 0; i < 3; ++i) {
+        ev[i] = lam(i);
+        for (int j = 0; j < 3; ++j) v[i][j] = vec(i, j);
     }
-    ev[0] = a[0][0];
-    ev[1] = a[1][1];
-    ev[2] = a[2][2];
 }
+
+namespace {
+
+// Whether every principal stress of s lies in [lo, hi], by Sylvester's criterion on s - lo I and
+// hi I - s (positive semi-definite: all principal minors >= 0): a few products, no eigenvalues.
+bool principal_stresses_within(const double s[6], double lo, double hi) {
+    auto psd = [&](double sign, double shift) {
+        const double a = sign * (s[0] - shift), b = sign * (s[1] - shift), c = sign * (s[2] - shift);
+        const double d = sign * s[3], e = sign * s[4], f = sign * s[5];  // xy, yz, zx
+        if (a < 0.0 || b < 0.0 || c < 0.0) return false;
+        if (a * b - d * d < 0.0 || b * c - e * e < 0.0 || a * c - f * f < 0.0) return false;
+        return a * (b * c - e * e) - d * (d * c - e * f) + f * (d * e - b * f) >= 0.0;
+    };
+    return psd(1.0, lo) && psd(-1.0, hi);
+}
+
+}  // namespace
 
 bool foam_limit(const MaterialModel& m, double ev, double s[6]) {
     double y, slope;
@@ -97,6 +92,7 @@ bool foam_limit(const MaterialModel& m, double ev, double s[6]) {
     const double lo = std::min({s[0] - r0, s[1] - r1, s[2] - r2});
     const double hi = std::max({s[0] + r0, s[1] + r1, s[2] + r2});
     if (lo >= -y && hi <= m.tension_cutoff) return false;
+    if (principal_stresses_within(s, -y, m.tension_cutoff)) return false;
     if (r0 + r1 + r2 == 0.0) {
         for (int k = 0; k < 3; ++k) s[k] = std::clamp(s[k], -y, m.tension_cutoff);
         return true;

@@ -78,8 +78,8 @@ inline double j2_return(const MaterialModel& m, double s[6], double& eps_p) {
     return (sy + 0.5 * m.hardening * dep) * dep;
 }
 
-/// Eigen-decomposition of a symmetric 3x3 (Voigt) by cyclic Jacobi rotations: values in ev,
-/// eigenvectors as the columns of v. Deterministic, a fixed maximum of sweeps.
+/// Eigen-decomposition of a symmetric 3x3 (Voigt xx yy zz xy yz zx) in closed form (Eigen's
+/// computeDirect): values in ev, ascending, eigenvectors as the columns of v.
 void symmetric_eigen(const double s[6], double ev[3], double v[3][3]);
 
 /// MAT_CRUSHABLE_FOAM stress limit: every principal stress of the elastic trial is clamped to

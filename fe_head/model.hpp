@@ -27,12 +27,18 @@ struct SolverControls {
     double bulk_viscosity_linear = 0.06;  ///< C1 (LS-DYNA Q2), [0, 1]
     double bulk_viscosity_quadratic = 1.5;  ///< C0 (LS-DYNA Q1), [0, 4]
     double min_time_step = 1e-9;          ///< s: a step below this stops the run, > 0
+    /// s, >= 0; 0 = off. Selective mass scaling (LS-DYNA DT2MS < 0): an element whose stable step
+    /// times the safety factor would fall below this gets just enough added mass to keep it.
+    /// Crushed foam elements flatten and would otherwise shrink the step a hundredfold; their
+    /// added mass is reported and momentum is conserved when it is added.
+    double mass_scaling_time_step = 0.0;
 };
 
 struct ContactControls {
-    /// Penalty k = scale * M * A^2 / V per contact node: M the P-wave modulus and V the volume of
-    /// the element under the node, A its tributary area. 1 makes the contact about as stiff as
-    /// that element. (0, 10].
+    /// Penalty k = scale * M * A * a / V per contact node: M the P-wave modulus and V the volume
+    /// of the element under the node, a its face on the surface, A the node's tributary area
+    /// (uniform gap, uniform pressure). 1 makes the contact about as stiff as that element.
+    /// (0, 10].
     double penalty_scale = 1.0;
     double friction = 0.0;  ///< Coulomb coefficient, [0, 1]
 };

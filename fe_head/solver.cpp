@@ -103,6 +103,12 @@ Solver::Solver(const Model& model) : controls_(model.controls), contact_(model.c
     }
     nd.inv_mass.resize(nn);
     for (std::size_t i = 0; i < nn; ++i) nd.inv_mass[i] = nd.mass[i] > 0.0 ? 1.0 / nd.mass[i] : 0.0;
+    nd.mass0 = nd.mass;
+    if (controls_.mass_scaling_time_step > 0.0) {
+        el.added_mass.assign(ne, 0.0);
+        el.mass_grew.assign(ne, 0);
+        nd.scaling_loss.assign(nn, 0.0);
+    }
 
     // Node -> corner lists, ascending corner index: the fixed summation order of the gather.
     nd.corner_begin.assign(nn + 1, 0);
@@ -114,8 +120,11 @@ Solver::Solver(const Model& model) : controls_(model.controls), contact_(model.c
         nd.corner[static_cast<std::size_t>(fill[static_cast<std::size_t>(el.connectivity[c])]++)] =
             static_cast<std::int32_t>(c);
 
-    // Contact nodes: tributary area from the contact faces; penalty k = s M A^2 / V of the
-    // stiffest element under the node.
+    // Contact nodes: tributary area A from the contact faces; penalty k = s (M / V) A a with M / V
+    // of the stiffest element under the node and a the largest face around it, i.e. the
+    // element's stiffness per unit area M / l times the node's area. A uniform gap then gives a
+    // uniform pressure: with A^2 an edge node of a flat face would carry half the pressure of an
+    // interior one, and the uneven load drives hourglass modes under a flat impactor.
     if (model.impactor) {
         has_impactor_ = true;
         impactor_shape_ = *model.impactor;
@@ -124,7 +133,7 @@ Solver::Solver(const Model& model) : controls_(model.controls), contact_(model.c
             impactor_.x[i] = impactor_shape_.position[i];
             impactor_.v[i] = impactor_shape_.velocity[i];
         }
-        std::vector<double> area(nn, 0.0);
+        std::vector<double> area(nn, 0.0), face_area(nn, 0.0);
         for (const auto& f : model.contact_faces) {
             const auto p = [&](int k) { return static_cast<std::size_t>(f[static_cast<std::size_t>(k)]); };
             const double d1[3] = {nd.x[p(2)] - nd.x[p(0)], nd.y[p(2)] - nd.y[p(0)], nd.z[p(2)] - nd.z[p(0)]};
@@ -133,7 +142,10 @@ Solver::Solver(const Model& model) : controls_(model.controls), contact_(model.c
             const double cy = d1[2] * d2[0] - d1[0] * d2[2];
             const double cz = d1[0] * d2[1] - d1[1] * d2[0];
             const double a = 0.5 * std::sqrt(cx * cx + cy * cy + cz * cz);
-            for (int k = 0; k < 4; ++k) area[p(k)] += a / 4.0;
+            for (int k = 0; k < 4; ++k) {
+                area[p(k)] += a / 4.0;
+                face_area[p(k)] = std::max(face_area[p(k)], a);
+            }
         }
         double k_sum = 0.0;
         contact_time_step_ = std::numeric_limits<double>::infinity();
@@ -142,7 +154,7 @@ Solver::Solver(const Model& model) : controls_(model.controls), contact_(model.c
             double mv = 0.0;
             for (auto c = nd.corner_begin[i]; c < nd.corner_begin[i + 1]; ++c)
                 mv = std::max(mv, modulus_over_volume[static_cast<std::size_t>(nd.corner[static_cast<std::size_t>(c)] / 8)]);
-            const double k = contact_.penalty_scale * mv * area[i] * area[i];
+            const double k = contact_.penalty_scale * mv * area[i] * face_area[i];
             contact_nodes_.push_back(static_cast<std::int32_t>(i));
             contact_stiffness_.push_back(k);
             k_sum += k;
@@ -171,6 +183,8 @@ void Solver::compute_element_forces(double dt_strain) {
     const double eps_hg = controls_.hourglass_coefficient;
     const bool viscous_hg = controls_.hourglass_form == HourglassForm::Viscous;
     const MaterialModel* mats = materials_.data();
+    const double dt_scaled = controls_.mass_scaling_time_step;
+    const double safety = controls_.time_step_safety;
 
 #pragma omp parallel for schedule(static) if (ne > parallel_threshold)
     for (std::ptrdiff_t ei = 0; ei < ne; ++ei) {
@@ -251,6 +265,9 @@ void Solver::compute_element_forces(double dt_strain) {
             qv = rho * lch * qs * (-trd);
         }
         el.time_step[e] = lch / (qs + std::sqrt(qs * qs + c * c));
+        if (dt_scaled > 0.0 && safety * el.time_step[e] < dt_scaled)
+            scale_element_mass(e, rho, modulus, lch, trd < 0.0 ? c1 : 0.0,
+                               trd < 0.0 ? c0 * lch * (-trd) : 0.0, safety);
         el.internal_energy[e] += vol * (power - qv * trd * dt_strain);
         el.plastic_work[e] += vol * wp;
 
@@ -349,6 +366,69 @@ void Solver::compute_contact_forces(bool compute_energies, double dt_strain) {
     if (compute_energies) contact_energy_ = penalty_energy + friction_work_;
 }
 
+// The element's step is l / (q + sqrt(q^2 + c^2)) with q = c1 c + q2 (the linear and quadratic
+// bulk viscosity, both 0 unless the element is compressing) and c = sqrt(M / rho). Solving for the c that gives safety * step =
+// dt_scaled: c^2 + 2 L c1 c - (L^2 - 2 L q2) = 0 with L = l safety / dt_scaled, and the density
+// that gives it. When the quadratic term alone is too large (L <= 2 q2) no mass helps; the step
+// stays short and check_elements reports it.
+void Solver::scale_element_mass(std::size_t e, double rho, double modulus, double lch, double c1,
+                                double q2, double safety) {
+    ElementState& el = elements_;
+    const double mass = rho * el.volume[e];
+    const double big_l = lch * safety / controls_.mass_scaling_time_step;
+    const double disc = big_l * big_l * c1 * c1 + big_l * big_l - 2.0 * big_l * q2;
+    if (big_l > 2.0 * q2 && disc > 0.0) {
+        const double c_needed = std::sqrt(disc) - big_l * c1;
+        const double needed = mass * (modulus / (c_needed * c_needed) / rho - 1.0);
+        if (needed > el.added_mass[e]) {
+            el.added_mass[e] = needed;
+            el.mass_grew[e] = 1;
+        }
+    }
+    const double c = std::sqrt(modulus / (rho * (1.0 + el.added_mass[e] / mass)));
+    const double qs = c1 * c + q2;
+    el.time_step[e] = lch / (qs + std::sqrt(qs * qs + c * c));
+}
+
+// Nodes of the elements whose added mass grew take an eighth of it each. Momentum is kept: the
+// added mass joins the node at rest, so v becomes m_old v / m_new and the kinetic energy this
+// removes is booked (scaling_loss) in the balance.
+void Solver::apply_added_mass() {
+    ElementState& el = elements_;
+    NodeState& nd = nodes_;
+    bool grew = false;
+    for (auto g : el.mass_grew) grew = grew || g;
+    if (!grew) return;
+    std::fill(el.mass_grew.begin(), el.mass_grew.end(), std::uint8_t{0});
+    const auto nn = static_cast<std::ptrdiff_t>(nd.x.size());
+#pragma omp parallel for schedule(static) if (nn > parallel_threshold)
+    for (std::ptrdiff_t ii = 0; ii < nn; ++ii) {
+        const auto i = static_cast<std::size_t>(ii);
+        double m = nd.mass0[i];
+        for (auto c = nd.corner_begin[i]; c < nd.corner_begin[i + 1]; ++c)
+            m += el.added_mass[static_cast<std::size_t>(nd.corner[static_cast<std::size_t>(c)] / 8)] / 8.0;
+        if (!(m > nd.mass[i])) continue;
+        const double keep = nd.mass[i] / m;
+        const std::uint8_t fixed = nd.fixed[i];
+        double* v[3] = {&nd.vx[i], &nd.vy[i], &nd.vz[i]};
+        double loss = 0.0;
+        for (int d = 0; d < 3; ++d) {
+            if (fixed & (1u << d)) continue;
+            loss += 0.5 * (nd.mass[i] - m * keep * keep) * (*v[d]) * (*v[d]);
+            *v[d] *= keep;
+        }
+        nd.scaling_loss[i] += loss;
+        nd.mass[i] = m;
+        nd.inv_mass[i] = 1.0 / m;
+    }
+}
+
+double Solver::added_mass() const {
+    double sum = 0.0;
+    for (double m : elements_.added_mass) sum += m;
+    return sum;
+}
+
 double Solver::stable_time_step() const {
     const auto& ts = elements_.time_step;
     const auto ne = static_cast<std::ptrdiff_t>(ts.size());
@@ -392,7 +472,8 @@ void Solver::check_elements(double dt_next) const {
                         "): the run went unstable; lower solver.time_step_safety");
         throw Error("time step " + num(dt_next) + " s fell below solver.min_time_step " +
                     num(controls_.min_time_step) + " s" + at + " in " + where(el, nodes_, worst) +
-                    ": the element is crushed nearly flat; use a crushable foam with a "
+                    ": the element is crushed nearly flat; set solver.mass_scaling_time_step "
+                    "(a step to keep, with the added mass reported), use a crushable foam with a "
                     "densification branch, a thicker padding or a coarser mesh through the "
                     "thickness");
     }
@@ -471,6 +552,7 @@ void Solver::sum_energies() {
         e.plastic_work += el.plastic_work[i];
     }
     e.contact = contact_energy_;
+    for (double l : nodes_.scaling_loss) e.mass_scaling += l;
     energies_ = e;
 }
 
@@ -482,6 +564,7 @@ void Solver::set_velocity(std::size_t node, int axis, double velocity) {
 void Solver::step(bool compute_energies) {
     const double dt_strain = dt_;  // dt^(n-1/2): moved x^(n-1) to x^n (0 on the first cycle)
     compute_element_forces(dt_strain);
+    if (controls_.mass_scaling_time_step > 0.0) apply_added_mass();
     compute_contact_forces(compute_energies, dt_strain);
     const double dt_next = stable_time_step();
     check_elements(dt_next);

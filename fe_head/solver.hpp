@@ -26,7 +26,8 @@ struct Energies {
     double hourglass = 0.0;
     double contact = 0.0;       ///< penalty energy stored + friction work
     double plastic_work = 0.0;  ///< dissipated by plasticity / crushing (part of internal)
-    double total() const { return kinetic + internal + hourglass + contact; }
+    double mass_scaling = 0.0;  ///< kinetic energy given to mass added by mass scaling
+    double total() const { return kinetic + internal + hourglass + contact + mass_scaling; }
 };
 
 /// Snapshot of the impactor at the force evaluation t^n of the last cycle.
@@ -64,12 +65,17 @@ public:
     const ElementState& elements() const { return elements_; }
     const ImpactorState& impactor() const { return impactor_; }
     const std::vector<MaterialModel>& materials() const { return materials_; }
+    /// Mass added so far by mass scaling (kg, modelled part); 0 when it is off.
+    double added_mass() const;
     /// Nodes tested for contact, and their penalty stiffness (N/m).
     const std::vector<std::int32_t>& contact_nodes() const { return contact_nodes_; }
 
 private:
     void compute_element_forces(double dt_strain);
     void compute_contact_forces(bool compute_energies, double dt_strain);
+    void scale_element_mass(std::size_t e, double rho, double modulus, double lch, double c1,
+                            double q2, double safety);
+    void apply_added_mass();
     double stable_time_step() const;
     void check_elements(double dt_next) const;
     void update_velocities(double dt_mid, bool compute_energies);

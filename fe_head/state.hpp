@@ -11,7 +11,9 @@ struct NodeState {
     std::vector<double> x, y, z;      ///< position at t^n (m); advanced at the end of a cycle
     std::vector<double> vx, vy, vz;   ///< velocity at t^(n-1/2) -> t^(n+1/2) during a cycle (m/s)
     std::vector<double> fcx, fcy, fcz;  ///< contact force on the node at t^n (N), 0 off contact
-    std::vector<double> mass;         ///< lumped mass (kg), fixed
+    std::vector<double> mass;         ///< lumped mass (kg): physical + added by mass scaling
+    std::vector<double> mass0;        ///< physical lumped mass (kg), fixed
+    std::vector<double> scaling_loss;  ///< kinetic energy removed by mass addition (J), with mass scaling
     std::vector<double> inv_mass;     ///< 1 / mass
     std::vector<std::uint8_t> fixed;  ///< FixedDof bits
     std::vector<double> kinetic;      ///< 1/2 m v^(n-1/2).v^(n+1/2), written on energy cycles
@@ -31,6 +33,8 @@ struct ElementState {
     std::vector<double> hourglass_energy;    ///< accumulated hourglass work (J)
     std::vector<double> plastic_work;        ///< accumulated dissipated work, part of internal (J)
     std::vector<double> time_step;           ///< stable step of the element at t^n (s)
+    std::vector<double> added_mass;          ///< mass added by mass scaling (kg), never decreases; empty when off
+    std::vector<std::uint8_t> mass_grew;     ///< 1 when added_mass grew this cycle; empty when off
     std::vector<std::uint8_t> inverted;      ///< 1 when the Jacobian went <= 0 (or NaN) this cycle
     std::vector<double> fx, fy, fz;          ///< corner forces on the nodes, 8 per element (N)
 };

@@ -189,6 +189,7 @@ nlohmann::json scalars_json(const fe::HeadImpactResult& r, double theory_crush) 
             {"peak_contact_force_lbf", r.contact_force.max() / lbf},
             {"max_energy_error", r.max_energy_error},
             {"hourglass_share", r.hourglass_share},
+            {"added_mass_kg", r.added_mass},
             {"cycles", r.cycles},
             {"elements", r.elements},
             {"nodes", r.nodes},
@@ -347,7 +348,13 @@ std::string report_markdown(const StudyFile& study, const HeadImpactInputs& inpu
           "force elastically, or whose force rises as it crushes, needs a different depth for the same HIC, and "
           "a head that rebounds has dv above the impact speed.\n\n";
     md += "Numerical health: energy balance error at most " + fmt("%.2f", 100.0 * r.max_energy_error) +
-          "%, hourglass energy " + fmt("%.2f", 100.0 * r.hourglass_share) + "% of the internal energy at the end.\n\n";
+          "%, hourglass energy " + fmt("%.2f", 100.0 * r.hourglass_share) + "% of the internal energy at the end" +
+          (s.solver.mass_scaling_time_step > 0.0
+               ? "; mass scaling to " + fmt("%.3g", s.solver.mass_scaling_time_step * 1e6) + " us added " +
+                     fmt("%.3g", r.added_mass * 1e3) + " g (" + fmt("%.2f", 100.0 * r.added_mass / s.headform.mass) +
+                     "% of the head mass)"
+               : std::string()) +
+          ".\n\n";
     if (!r.warnings.empty()) {
         md += "**Warnings**\n\n";
         for (const auto& w : r.warnings) md += "- " + w + "\n";
@@ -542,6 +549,12 @@ Schema head_impact_schema() {
         .default_text("1e-9 s")
         .above(0.0)
         .at_most(1e-3);
+    s.quantity("solver.mass_scaling_time_step", Dimension::Time,
+               "selective mass scaling: crushed elements get just enough added mass to keep this step "
+               "(reported; a warning above 2% of the head mass); 0 s: off")
+        .default_text("0 s")
+        .at_least(0.0)
+        .at_most(1e-3);
     // Output.
     s.quantity("output.rate", Dimension::Frequency, "sampling rate of the histories (at least 3.3 x the CFC)")
         .default_text("10 kHz")
@@ -611,6 +624,7 @@ HeadImpactInputs head_impact_inputs(const Values& v) {
     sv.penalty_scale = v.number("solver.penalty_scale");
     sv.friction = v.number("solver.friction");
     sv.min_time_step = v.number("solver.min_time_step");
+    sv.mass_scaling_time_step = v.number("solver.mass_scaling_time_step");
     s.output.rate = v.number("output.rate");
     s.output.cfc = v.number("output.cfc");
     if (s.output.cfc > 0.0 && s.output.rate < 3.3 * s.output.cfc)

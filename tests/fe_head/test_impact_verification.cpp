@@ -56,19 +56,19 @@ TEST(FlatImpactOnIdealPadding, ConstantForceStoppingDistanceAndHic) {
     std::size_t k_stop = 0;
     while (k_stop + 1 < r.head_vz.size() && r.head_vz.y[k_stop] < 0.0) ++k_stop;
     const core::HicResult crush_hic = core::hic(r.head_a.cropped(0.0, r.head_vz.t[k_stop]));
-    std::printf("flat plate on ideal padding: force %.1f N (exact %.1f), stop %.5f m (exact %.5f), "
-                "HIC %.2f (exact %.2f), cycles %zu\n",
-                mean_force, force, r.max_crush, stop, crush_hic.hic, hic, r.cycles);
+    std::printf("flat plate on ideal padding: force %.1f N (sigma_c A %.1f, %+.2f%%), stop %.5f m "
+                "(exact %.5f, %+.2f%%), HIC %.2f (rectangular pulse %.2f, %+.2f%%), cycles %zu\n",
+                mean_force, force, 100 * (mean_force / force - 1), r.max_crush, stop,
+                100 * (r.max_crush / stop - 1), crush_hic.hic, hic, 100 * (crush_hic.hic / hic - 1),
+                r.cycles);
+    // The contact penalty is proportional to each node's tributary area, so the plate presses the
+    // face uniformly (written: force -0.1%, stop +0.2%, HIC +0.3%). With a penalty in the square
+    // of the area the face's edge nodes were pressed at half the interior pressure, the uneven load
+    // drove hourglass modes in the locked-up elements, and each locked element added about 0.2%
+    // of sigma_c A to the force (+1.4% in all, HIC +2.6%).
     EXPECT_NEAR(mean_force / force, 1.0, 0.02);
     EXPECT_NEAR(r.max_crush / stop, 1.0, 0.02);
-    // HIC of the resulting rectangular pulse: level F_mean / (m g), length m v / F_mean. Against
-    // the sigma_c A pulse the HIC is off by 1.5 x the force error (HIC = v a^1.5 / g).
-    const double a_fe = mean_force / m / core::standard_gravity;
-    const double hic_rect = v / core::standard_gravity * std::pow(a_fe, 1.5);
-    std::printf("HIC of the rectangular pulse at the mean force %.2f: error %.2f%%; against the "
-                "sigma_c A pulse %.2f%%\n", hic_rect, 100 * (crush_hic.hic / hic_rect - 1),
-                100 * (crush_hic.hic / hic - 1));
-    EXPECT_NEAR(crush_hic.hic / hic_rect, 1.0, 0.02);
+    EXPECT_NEAR(crush_hic.hic / hic, 1.0, 0.02);
     EXPECT_LT(r.max_energy_error, 0.01);
 }
 
@@ -131,11 +131,11 @@ HertzRun hertz(int elements_per_edge) {
 
 TEST(SphereOnElasticBlock, HertzPeakForceAndDurationConvergeWithEnergyConserved) {
     const HertzRun coarse = hertz(8), medium = hertz(12), fine = hertz(16);
-    // The contact duration converges to Hertz (6.1%, 3.5%, 1.5% when written). The peak force
-    // is within 1-3% on every mesh but rises with refinement: it converges to the force of this
-    // finite block (10 contact radii deep on a fixed base, and not quite quasi-static), which is
-    // a little stiffer than the half-space of the theory, while the coarse meshes' softness
-    // happens to offset that. So only the duration is asked to fall.
+    // The contact duration converges to Hertz (+2.8%, +1.5%, +0.2% when written). The peak
+    // force is within 2-3% on every mesh (+2.0%, +1.9%, +2.8%) without a trend: it converges to
+    // the force of this finite block (10 contact radii deep on a fixed base, and not quite
+    // quasi-static), a little stiffer than the half-space of the theory. So only the duration is
+    // asked to fall here.
     EXPECT_LT(std::abs(fine.duration_error), std::abs(medium.duration_error));
     EXPECT_LT(std::abs(medium.duration_error), std::abs(coarse.duration_error));
     for (const auto& run : {coarse, medium, fine}) {

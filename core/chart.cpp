@@ -287,9 +287,10 @@ void set_height_colours(plstream& pls) {
     pls.scmap1l(true, 5, at.data(), r.data(), g.data(), b.data(), nullptr);
 }
 
-// A colour bar on the right of the viewport: shaded in steps at `values` (PL_COLORBAR_SHADE) or
-// a continuous gradient between values[0] and values[1] (PL_COLORBAR_GRADIENT).
-void draw_colour_bar(plstream& pls, PLINT kind, const std::string& label, std::vector<PLFLT> values) {
+// A colour bar on the right of the viewport, shaded in steps at `values`; `kind` adds
+// PL_COLORBAR_SHADE_LABEL to tick every step; step_lines draws a thin line between steps.
+void draw_colour_bar(plstream& pls, PLINT kind, const std::string& label, std::vector<PLFLT> values,
+                     bool step_lines) {
     pls.col0(kInk);
     PLFLT width = 0.0, height = 0.0;
     std::array<PLINT, 1> label_opts{PL_COLORBAR_LABEL_RIGHT}, sub_ticks{0},
@@ -298,7 +299,7 @@ void draw_colour_bar(plstream& pls, PLINT kind, const std::string& label, std::v
     const std::array<const char*, 1> labels{label.c_str()}, axis_opts{"bcvtm"};
     const std::array<const PLFLT*, 1> value_rows{values.data()};
     pls.colorbar(&width, &height, kind, PL_POSITION_RIGHT | PL_POSITION_OUTSIDE, 0.03, 0.0, 0.035,
-                 0.8, kBackground, kInk, 1, 0.0, 0.0, kInk, 0.5, 1, label_opts.data(), labels.data(), 1,
+                 0.8, kBackground, kInk, 1, 0.0, 0.0, kInk, step_lines ? 0.5 : 0.0, 1, label_opts.data(), labels.data(), 1,
                  axis_opts.data(), ticks.data(), sub_ticks.data(), n_values.data(), value_rows.data());
 }
 
@@ -401,7 +402,7 @@ void write_chart(const ContourChart& chart, const std::filesystem::path& file) {
         pls->schr(0.0, 0.95);
         draw_series(*pls, chart.points, chart.log_x, chart.log_y);
         draw_legend(*pls, chart.points);
-        draw_colour_bar(*pls, PL_COLORBAR_SHADE | PL_COLORBAR_SHADE_LABEL, chart.z_label, edges);
+        draw_colour_bar(*pls, PL_COLORBAR_SHADE | PL_COLORBAR_SHADE_LABEL, chart.z_label, edges, true);
     }
     check_written(file);
 }
@@ -476,7 +477,12 @@ void write_chart(const SurfaceChart& chart, const std::filesystem::path& file) {
         pls->mtex("t", 1.5, 0.5, 0.5, chart.title.c_str());
         pls->schr(0.0, 0.95);
         draw_legend(*pls, legend, PL_POSITION_BOTTOM | PL_POSITION_RIGHT);
-        draw_colour_bar(*pls, PL_COLORBAR_GRADIENT, chart.z_label, {z_lo, z_hi});
+        // A finely stepped bar with ordinary ticks, not PL_COLORBAR_GRADIENT: the pngcairo
+        // driver never frees the cairo pattern of a gradient (seen by LeakSanitizer).
+        constexpr int kSteps = 64;
+        std::vector<PLFLT> steps(kSteps + 1);
+        for (int k = 0; k <= kSteps; ++k) steps[static_cast<std::size_t>(k)] = z_lo + (z_hi - z_lo) * k / kSteps;
+        draw_colour_bar(*pls, PL_COLORBAR_SHADE, chart.z_label, steps, false);
     }
     check_written(file);
 }

@@ -1,13 +1,17 @@
 // Impacts against closed forms: a flat rigid plate onto ideal padding (constant force, stopping
-// distance, HIC of the rectangular pulse) and a rigid sphere onto an elastic block (Hertz impact
-// theory, energy conservation, hourglass share), through the public run_head_impact().
+// distance, HIC of the rectangular pulse) through the public run_head_impact(), and a rigid sphere
+// onto an elastic block (Hertz impact theory, energy conservation, hourglass share) on the model
+// build_head_impact_model() makes, run by fe::Solver.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/hic.hpp"
 #include "core/units.hpp"
 #include "fe_head/head_impact.hpp"
+#include "fe_head/solver.hpp"
 
 namespace crushpad::fe {
 namespace {
@@ -74,68 +78,128 @@ TEST(FlatImpactOnIdealPadding, ConstantForceStoppingDistanceAndHic) {
 
 // Hertz impact of a rigid sphere on an elastic half-space (Johnson, Contact Mechanics, 11.4):
 // delta_m = (15 m v^2 / (16 E* sqrt R))^(2/5), F_max = 4/3 E* sqrt(R) delta_m^1.5,
-// t_c = 2.9432 delta_m / v. The block is 10 contact radii deep and wide, light (rho 100) so that
-// its wave transit time is a tenth of the contact time (the theory is quasi-static).
+// t_c = 2.9432 delta_m / v, contact radius a = sqrt(R delta_m). Here R 0.05 m, 0.5 kg, 0.1 m/s
+// onto E 1 MPa, nu 0.3, rho 100: delta_m 0.817 mm, a 6.39 mm (a/R 0.13, small strain), F_max
+// 7.65 N, t_c 24.0 ms.
+//
+// The block is built so that the modelling errors are small against the discretization error of
+// the meshes tested (bench/bench_fe_head_hertz.cpp measures each source one at a time):
+// - 50 a deep on its fixed base and 50 a wide: a layer bonded to a rigid base is stiffer than the
+//   half-space by 1 + 0.88 a/h (nu 0.3, Dimitriadis 2002), here F_max +0.9%, t_c -0.7% (at 10 a,
+//   the former test block, +4.7% and -3.4%: why its peak-force error did not fall);
+// - rho 100: the wave transit of the depth is 2.8 ms against t_c 24 ms; rho 10 changes F_max by
+//   about +0.6% and t_c by -0.3% (the quasi-static limit);
+// - the penalty (solver.penalty_scale 1, the default) is the stiffness of the element under each
+//   node, so its compliance shrinks with the element: it is part of the discretization error here
+//   (it softens: the F_max error is negative and t_c error positive on every mesh).
+// The mesh is uniform, a / N, out to 1.5 a under the impact point and grows by 30% per element
+// beyond (graded_line cannot make a uniform core, so the model's nodes are moved onto these
+// lines); the force is the impactor's at every cycle, so no output sampling enters the peak or
+// the duration. Written (N = 2, 3, 4 elements per contact radius):
+//   elements   F_max    t_c
+//     3375    -2.74%  +8.17%
+//     5832    -2.01%  +5.28%
+//     8000    -1.40%  +3.69%
+// both about first order in a / N, extrapolating to -0.1% and -0.8%.
 struct HertzRun {
     double peak_force_error, duration_error, energy_error, hourglass_share;
 };
 
-HertzRun hertz(int elements_per_edge) {
-    HeadImpactSpec spec;
-    spec.padding.length = 0.32;
-    spec.padding.width = 0.32;
-    spec.padding.quarter_symmetry = true;
-    spec.padding.elements_length = 2 * elements_per_edge;
-    spec.padding.elements_width = 2 * elements_per_edge;
-    spec.padding.grading = 8.0;
-    Material block;
-    block.kind = MaterialKind::Elastic;
-    block.density = 100.0;
-    block.youngs_modulus = 1e6;
-    block.poissons_ratio = 0.3;
-    spec.padding.layers = {PaddingLayer{0.08, elements_per_edge / 2, block},
-                           PaddingLayer{0.08, elements_per_edge, block}};
-    spec.headform.radius = 0.05;
-    spec.headform.mass = 0.5;
-    spec.headform.velocity = {0.0, 0.0, -1.0};
-    spec.solver.end_time = 0.03;
-    const HeadImpactResult r = run_head_impact(spec);
+// Grid line from 0 to length: a / per_radius out to 1.5 a, then 30% larger per element (the
+// graded part stretched by less than one step to end at length).
+std::vector<double> contact_line(double a, int per_radius, double length) {
+    const double h = a / per_radius, growth = 1.3;
+    std::vector<double> sizes(static_cast<std::size_t>(3 * per_radius / 2 + per_radius % 2), h);
+    const double rest = length - static_cast<double>(sizes.size()) * h;
+    std::vector<double> graded;
+    double sum = 0.0;
+    for (double s = h * growth; sum + s <= rest; s *= growth) {
+        graded.push_back(s);
+        sum += s;
+    }
+    for (double g : graded) sizes.push_back(g * rest / sum);
+    std::vector<double> coords{0.0};
+    for (double d : sizes) coords.push_back(coords.back() + d);
+    coords.back() = length;
+    return coords;
+}
 
-    const double es = 1e6 / (1 - 0.09), radius = 0.05, m = 0.5, v = 1.0;
+HertzRun hertz(int per_radius) {
+    const double radius = 0.05, m = 0.5, v = 0.1, youngs = 1e6, nu = 0.3;
+    const double es = youngs / (1 - nu * nu);
     const double dm = std::pow(15 * m * v * v / (16 * es * std::sqrt(radius)), 0.4);
     const double fmax = 4.0 / 3.0 * es * std::sqrt(radius) * std::pow(dm, 1.5);
     const double tc = 2.9432 * dm / v;
-    double first = -1.0, last = -1.0;
-    for (std::size_t k = 0; k < r.contact_force.size(); ++k)
-        if (r.contact_force.y[k] > 0.0) {
-            if (first < 0.0) first = r.contact_force.t[k];
-            last = r.contact_force.t[k];
+    const double a = std::sqrt(radius * dm), size = 50 * a;
+
+    const std::vector<double> xs = contact_line(a, per_radius, size);
+    const auto n = static_cast<int>(xs.size()) - 1;
+    HeadImpactSpec spec;
+    spec.padding.length = 2 * size;
+    spec.padding.width = 2 * size;
+    spec.padding.quarter_symmetry = true;
+    spec.padding.elements_length = 2 * n;
+    spec.padding.elements_width = 2 * n;
+    Material block;
+    block.kind = MaterialKind::Elastic;
+    block.density = 100.0;
+    block.youngs_modulus = youngs;
+    block.poissons_ratio = nu;
+    spec.padding.layers = {PaddingLayer{size, n, block}};
+    spec.headform.radius = radius;
+    spec.headform.mass = m;
+    spec.headform.velocity = {0.0, 0.0, -v};
+    validate(spec);
+    Model model = build_head_impact_model(spec);
+    // Node (i, j, k) is i + (n + 1) (j + (n + 1) k), k = 0 on the base; the same line in x, y
+    // and in depth below the face.
+    const auto n1 = xs.size();
+    for (std::size_t k = 0; k < n1; ++k)
+        for (std::size_t j = 0; j < n1; ++j)
+            for (std::size_t i = 0; i < n1; ++i) {
+                const std::size_t node = i + n1 * (j + n1 * k);
+                model.mesh.x[node] = xs[i];
+                model.mesh.y[node] = xs[j];
+                model.mesh.z[node] = size - xs[n1 - 1 - k];
+            }
+
+    Solver solver(model);
+    const double e0 = 0.5 * 0.25 * m * v * v;  // the quarter model
+    double peak = 0.0, t_end = -1.0, t_prev = 0.0, energy_error = 0.0, max_internal = 0.0;
+    HertzRun out{};
+    while (solver.time() < 2 * tc && t_end < 0.0) {
+        const bool energies = solver.cycles() % 20 == 0;
+        solver.step(energies);
+        const ImpactorSample& s = solver.impactor_sample();
+        const double f = 4 * s.force[2];
+        peak = std::max(peak, f);
+        if (peak > 0.0 && f == 0.0) t_end = 0.5 * (t_prev + s.time);  // left between two cycles
+        t_prev = s.time;
+        if (energies) {
+            const Energies& e = solver.energies();
+            energy_error = std::max(energy_error, std::abs(e.total() - e0) / e0);
+            if (e.internal > max_internal) {  // hourglass share at the peak of internal energy
+                max_internal = e.internal;
+                out.hourglass_share = e.hourglass / e.internal;
+            }
         }
-    // hourglass share at the peak of internal energy
-    std::size_t kmax = 0;
-    for (std::size_t k = 0; k < r.energy_internal.size(); ++k)
-        if (r.energy_internal.y[k] > r.energy_internal.y[kmax]) kmax = k;
-    HertzRun out;
-    out.peak_force_error = r.contact_force.max() / fmax - 1.0;
-    out.duration_error = (last - first) / tc - 1.0;
-    out.energy_error = r.max_energy_error;
-    out.hourglass_share = r.energy_hourglass.y[kmax] / r.energy_internal.y[kmax];
-    std::printf("Hertz, %2d elements per quarter edge (%zu elements, %zu cycles): peak force %.1f N "
-                "(Hertz %.1f, %+.2f%%), duration %.2f ms (Hertz %.2f, %+.2f%%), energy error %.3f%%, "
+    }
+    out.peak_force_error = peak / fmax - 1.0;
+    out.duration_error = t_end / tc - 1.0;
+    out.energy_error = energy_error;
+    std::printf("Hertz, %d elements per contact radius (%zu elements, %zu cycles): peak force %.3f N "
+                "(Hertz %.3f, %+.2f%%), duration %.3f ms (Hertz %.3f, %+.2f%%), energy error %.3f%%, "
                 "hourglass %.2f%% of internal\n",
-                elements_per_edge, r.elements, r.cycles, r.contact_force.max(), fmax,
-                100 * out.peak_force_error, 1e3 * (last - first), 1e3 * tc,
-                100 * out.duration_error, 100 * out.energy_error, 100 * out.hourglass_share);
+                per_radius, model.mesh.num_elements(), solver.cycles(), peak, fmax,
+                100 * out.peak_force_error, 1e3 * t_end, 1e3 * tc, 100 * out.duration_error,
+                100 * out.energy_error, 100 * out.hourglass_share);
     return out;
 }
 
 TEST(SphereOnElasticBlock, HertzPeakForceAndDurationConvergeWithEnergyConserved) {
-    const HertzRun coarse = hertz(8), medium = hertz(12), fine = hertz(16);
-    // The contact duration converges to Hertz (+2.8%, +1.5%, +0.2% when written). The peak
-    // force is within 2-3% on every mesh (+2.0%, +1.9%, +2.8%) without a trend: it converges to
-    // the force of this finite block (10 contact radii deep on a fixed base, and not quite
-    // quasi-static), a little stiffer than the half-space of the theory. So only the duration is
-    // asked to fall here.
+    const HertzRun coarse = hertz(2), medium = hertz(3), fine = hertz(4);
+    EXPECT_LT(std::abs(fine.peak_force_error), std::abs(medium.peak_force_error));
+    EXPECT_LT(std::abs(medium.peak_force_error), std::abs(coarse.peak_force_error));
     EXPECT_LT(std::abs(fine.duration_error), std::abs(medium.duration_error));
     EXPECT_LT(std::abs(medium.duration_error), std::abs(coarse.duration_error));
     for (const auto& run : {coarse, medium, fine}) {

@@ -5,6 +5,7 @@ namespace crushpad::studies {
 const std::vector<StudyKind>& study_kinds() {
     static const std::vector<StudyKind> kinds = {
         crush_chart_kind(),
+        doe_kind(),
         head_impact_kind(),
         sled_kind(),
     };

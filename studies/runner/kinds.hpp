@@ -45,6 +45,7 @@ const StudyKind* find_kind(std::string_view name);
 
 /// The kinds (one function per file kind_<name>.cpp).
 StudyKind crush_chart_kind();
+StudyKind doe_kind();
 StudyKind head_impact_kind();
 StudyKind sled_kind();
 

@@ -36,18 +36,31 @@ void ResultDir::write_csv(const std::string& name, const core::CsvTable& table) 
     record(name);
 }
 
-void ResultDir::write_chart(const std::string& stem, const core::LineChart& chart) {
+namespace {
+
+// <stem>.svg and <stem>.png, each atomically; returns their names.
+template <class Chart>
+std::vector<std::string> write_svg_and_png(const fs::path& directory, const std::string& stem, const Chart& chart) {
+    std::vector<std::string> names;
     for (const char* ext : {".svg", ".png"}) {
-        write_atomically(directory_ / (stem + ext), [&](const fs::path& temp) { core::write_chart(chart, temp); });
-        record(stem + ext);
+        write_atomically(directory / (stem + ext), [&](const fs::path& temp) { core::write_chart(chart, temp); });
+        names.push_back(stem + ext);
     }
+    return names;
+}
+
+}  // namespace
+
+void ResultDir::write_chart(const std::string& stem, const core::LineChart& chart) {
+    for (const auto& name : write_svg_and_png(directory_, stem, chart)) record(name);
 }
 
 void ResultDir::write_chart(const std::string& stem, const core::ContourChart& chart) {
-    for (const char* ext : {".svg", ".png"}) {
-        write_atomically(directory_ / (stem + ext), [&](const fs::path& temp) { core::write_chart(chart, temp); });
-        record(stem + ext);
-    }
+    for (const auto& name : write_svg_and_png(directory_, stem, chart)) record(name);
+}
+
+void ResultDir::write_chart(const std::string& stem, const core::SurfaceChart& chart) {
+    for (const auto& name : write_svg_and_png(directory_, stem, chart)) record(name);
 }
 
 }  // namespace crushpad::studies

@@ -27,6 +27,7 @@ public:
     /// Writes <stem>.svg and <stem>.png.
     void write_chart(const std::string& stem, const core::LineChart& chart);
     void write_chart(const std::string& stem, const core::ContourChart& chart);
+    void write_chart(const std::string& stem, const core::SurfaceChart& chart);
 
 private:
     void record(const std::string& name);

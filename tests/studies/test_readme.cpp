@@ -60,9 +60,24 @@ TEST(StudiesReadme, EveryKindHasASection) {
 
 TEST(StudiesReadme, ValidatorAcceptsExactlyTheDocumentedKeys) {
     // Every documented leaf key is accepted by its kind's parser, and a key the README lacks is not.
+    // A kind with required keys (doe needs its model and factors) is refused for exactly those.
     for (const StudyKind& k : study_kinds()) {
         std::string text = "[study]\nname = \"x\"\nkind = \"" + k.name + "\"\n";
-        EXPECT_NO_THROW(load_study_text(text, "ok.toml")) << k.name << " runs on its defaults";
+        std::vector<std::string> required;
+        for (const KeySpec& key : k.schema.keys())
+            if (key.required()) required.push_back(key.path);
+        if (required.empty()) {
+            EXPECT_NO_THROW(load_study_text(text, "ok.toml")) << k.name << " runs on its defaults";
+        } else {
+            try {
+                load_study_text(text, "ok.toml");
+                ADD_FAILURE() << k.name << " accepted without its required keys";
+            } catch (const Error& e) {
+                const std::string what = e.what();
+                for (const std::string& r : required)
+                    EXPECT_NE(what.find("key '" + r + "': missing required key"), std::string::npos) << what;
+            }
+        }
         EXPECT_THROW(load_study_text(text + "undocumented_key = 1\n", "bad.toml"), Error);
     }
 }

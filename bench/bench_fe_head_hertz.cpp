@@ -5,21 +5,39 @@
 // The sphere (R 0.05 m, 0.5 kg, 0.1 m/s) hits a quarter-symmetric block (E 1 MPa, nu 0.3,
 // rho 100 kg/m^3) on a fixed base. Hertz: delta_m 0.817 mm, contact radius a = sqrt(R delta_m)
 // 6.39 mm (a/R 0.13), F_max 7.65 N, t_c 24.0 ms. The mesh is uniform (a/N) out to 1.5 a under the
-// impact point and grows by 15% per element beyond, out to the block's half-width and depth, so a
+// impact point and grows by 30% per element beyond, out to the block's half-width and depth, so a
 // block many contact radii big costs few elements. The run drives fe::Solver on the model
 // build_head_impact_model makes (its node coordinates moved onto these grid lines), reading the
 // impactor force every cycle: no output sampling in the peak or the duration. Section (e/f)
 // compares with run_head_impact's sampled outputs.
 //
-// Run: build/<dir>/bench/bench_fe_head_hertz [quick]   (quick: the first meshes of the
-// convergence table only). The full run takes several minutes on one core.
+// Run: build/<dir>/bench/bench_fe_head_hertz [quick]   (quick: the convergence table up to 4
+// elements per contact radius). The full run takes about 6 minutes of one core.
+//
+// Written (errors against Hertz, F_max then t_c):
+//   mesh, N elements per contact radius (3375 to 24389 elements):
+//     N 2 / 3 / 4 / 6 / 8: -2.74 / -2.01 / -1.40 / -0.77 / -0.39 %, +8.17 / +5.28 / +3.69 / +2.13
+//     / +1.29 %
+//   each source changed alone on N = 3:
+//   depth 10 / 25 / 50 / 100 a (half-width >= 2 x depth): +2.19 / -0.66 / -1.81 / -2.95 %, +2.39
+//     / +4.45 / +5.24 / +5.97 %; closed form for a bonded layer +4.64 / +1.80 / +0.89 / +0.44 %,
+//     -3.34 / -1.33 / -0.66 / -0.33 %; 50 -> 100 a at rho 10: FE -0.46%, +0.35%, closed form
+//     -0.45%, +0.33%
+//   half-width 10 / 25 / 50 / 100 a: -10.4 / -3.4 / -2.0 / -1.8 %, +13.3 / +5.9 / +5.3 / +5.2 %
+//   rho 1000 / 100 / 10: -4.51 / -2.01 / -1.49 %, +5.82 / +5.28 / +5.05 %
+//   penalty_scale 1 / 2 / 3: -2.01 / -0.83 / -0.50 %, +5.28 / +3.02 / +2.28 % (fits F_inf - 2.3%/s,
+//     t_inf + 4.5%/s)
+//   growth 1.15 / 1.3 / 1.5: -2.04 / -2.01 / -1.98 %, +5.32 / +5.28 / +5.21 %
+//   run_head_impact's outputs: the 10 kHz duration is 0.3% short (last sample in contact); its
+//   contact_force is 0.24% above m * head_a, because it is the resultant of the quarter's force
+//   including the lateral components the symmetry planes cancel in the full model.
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <functional>
-#include <string>
 #include <vector>
 
 #include "core/units.hpp"
@@ -46,7 +64,8 @@ struct HertzTheory {
 
 HertzTheory hertz_theory(const HertzCase& c) {
     const double es = c.youngs / (1.0 - c.poisson * c.poisson);
-    const double dm = std::pow(15.0 * c.mass * c.velocity * c.velocity / (16.0 * es * std::sqrt(c.radius)), 0.4);
+    const double dm =
+        std::pow(15.0 * c.mass * c.velocity * c.velocity / (16.0 * es * std::sqrt(c.radius)), 0.4);
     return {dm, std::sqrt(c.radius * dm), 4.0 / 3.0 * es * std::sqrt(c.radius) * std::pow(dm, 1.5),
             2.9432 * dm / c.velocity};
 }
@@ -86,9 +105,11 @@ Impact layer_theory(const HertzCase& c, double h) {
     const double k = 4.0 / 3.0 * c.youngs / (1.0 - nu * nu) * std::sqrt(c.radius);
     auto force = [&](double d) {
         const double chi = std::sqrt(c.radius * d) / h;
-        const double corr = 1.0 - 2.0 * alpha / pi * chi + 4.0 * alpha * alpha / (pi * pi) * chi * chi -
-                            8.0 / (pi * pi * pi) * (alpha * alpha * alpha + 4.0 * pi * pi * beta / 15.0) * chi * chi * chi +
-                            16.0 * alpha / (pi * pi * pi * pi) * (alpha * alpha * alpha + 3.0 * pi * pi * beta / 5.0) * chi * chi * chi * chi;
+        const double c1 = -2.0 * alpha / pi, c2 = 4.0 * alpha * alpha / (pi * pi);
+        const double c3 = -8.0 / (pi * pi * pi) * (alpha * alpha * alpha + 4.0 * pi * pi * beta / 15.0);
+        const double c4 = 16.0 * alpha / (pi * pi * pi * pi) *
+                          (alpha * alpha * alpha + 3.0 * pi * pi * beta / 5.0);
+        const double corr = 1.0 + chi * (c1 + chi * (c2 + chi * (c3 + chi * c4)));
         return k * std::pow(d, 1.5) * corr;
     };
     return integrate_impact(force, c.mass, c.velocity, hertz_theory(c).duration / 20000.0);
@@ -122,7 +143,8 @@ Model hertz_model(const HertzCase& c) {
     const double a = th.contact_radius;
     const double half = c.width_radii * a, depth = c.depth_radii * a;
     const std::vector<double> xs = contact_line(a, c.per_radius, c.growth, half);
-    const std::vector<double> ds = contact_line(a, c.per_radius, c.growth, depth);  // depth below the face
+    // the same line in depth below the face
+    const std::vector<double> ds = contact_line(a, c.per_radius, c.growth, depth);
     HeadImpactSpec spec;
     spec.padding.length = 2.0 * half;
     spec.padding.width = 2.0 * half;
@@ -209,6 +231,7 @@ void print_row(const char* label, const HertzOutcome& o) {
     std::printf("  %-34s %7zu %7zu %+8.2f%% %+8.2f%%   %.3f%%  %.2f%%  %6.1f s\n", label,
                 o.elements, o.cycles, 100 * o.peak_error, 100 * o.duration_error,
                 100 * o.energy_error, 100 * o.hourglass_share, o.wall);
+    std::fflush(stdout);  // rows come minutes apart
 }
 
 void print_header(const char* title) {
@@ -242,7 +265,8 @@ void sampling_and_chain(const HertzCase& c) {
     block.youngs_modulus = c.youngs;
     block.poissons_ratio = c.poisson;
     spec.padding.layers.clear();
-    for (int l = 0; l < 6; ++l) spec.padding.layers.push_back(PaddingLayer{depth * std::pow(2.0, 5 - l) / 63.0, 3, block});
+    for (int l = 0; l < 6; ++l)  // halving toward the face
+        spec.padding.layers.push_back(PaddingLayer{depth * std::pow(2.0, 5 - l) / 63.0, 3, block});
     spec.headform.radius = c.radius;
     spec.headform.mass = c.mass;
     spec.headform.velocity = {0.0, 0.0, -c.velocity};
@@ -295,13 +319,26 @@ int main(int argc, char** argv) {
     // One source at a time, on the 3-per-radius mesh.
     HertzCase ref = base;
     ref.per_radius = 3.0;
-    print_header("(a) Depth (rigid base), width 50 a");
+    // A block much deeper than wide is a column whose own compression softens it: the width is
+    // kept at twice the depth (at least 50 a) so that the base's stiffening is seen alone.
+    print_header("(a) Depth (rigid base), half-width max(50 a, 2 x depth)");
     for (double h : {10.0, 25.0, 50.0, 100.0}) {
         HertzCase c = ref;
         c.depth_radii = h;
-        std::snprintf(label, sizeof label, "depth %.0f a", h);
+        c.width_radii = std::max(50.0, 2.0 * h);
+        std::snprintf(label, sizeof label, "depth %.0f a, half-width %.0f a", h, c.width_radii);
         print_row(label, run_case(c));
         print_layer("  closed form for that depth", c);
+    }
+    // At rho 100 a deeper block is also a more dynamic one (its waves take longer to come back):
+    // the closed form is checked against the quasi-static block, rho 10.
+    for (double h : {50.0, 100.0}) {
+        HertzCase c = ref;
+        c.depth_radii = h;
+        c.width_radii = 2.0 * h;
+        c.density = 10.0;
+        std::snprintf(label, sizeof label, "depth %.0f a, half-width %.0f a, rho 10", h, c.width_radii);
+        print_row(label, run_case(c));
     }
     print_header("(a) Width (free lateral faces), depth 50 a");
     for (double w : {10.0, 25.0, 100.0}) {

@@ -83,24 +83,34 @@ TEST(FlatImpactOnIdealPadding, ConstantForceStoppingDistanceAndHic) {
 // 7.65 N, t_c 24.0 ms.
 //
 // The block is built so that the modelling errors are small against the discretization error of
-// the meshes tested (bench/bench_fe_head_hertz.cpp measures each source one at a time):
-// - 50 a deep on its fixed base and 50 a wide: a layer bonded to a rigid base is stiffer than the
-//   half-space by 1 + 0.88 a/h (nu 0.3, Dimitriadis 2002), here F_max +0.9%, t_c -0.7% (at 10 a,
-//   the former test block, +4.7% and -3.4%: why its peak-force error did not fall);
-// - rho 100: the wave transit of the depth is 2.8 ms against t_c 24 ms; rho 10 changes F_max by
-//   about +0.6% and t_c by -0.3% (the quasi-static limit);
-// - the penalty (solver.penalty_scale 1, the default) is the stiffness of the element under each
-//   node, so its compliance shrinks with the element: it is part of the discretization error here
-//   (it softens: the F_max error is negative and t_c error positive on every mesh).
+// the meshes tested (bench/bench_fe_head_hertz.cpp changes each source alone, on N = 3):
+// - base: a layer of depth h bonded to a rigid base is stiffer than the half-space, about
+//   1 + 0.88 a/h at nu 0.3 (Dimitriadis et al. 2002): F_max +0.9%, t_c -0.7% at 50 a deep, and
+//   +4.6%, -3.3% at the 10 a of the former test block (v 1 m/s), whose peak-force error therefore
+//   sat near +2% on every mesh: the base's stiffening plus a softening that shrank with the mesh.
+//   The FE's changes with depth match the closed form's: 10 a -> 25 a to 0.05%, 50 a -> 100 a
+//   at rho 10 (quasi-static) to 0.02%;
+// - sides: free at 50 a; 100 a changes F_max by +0.2% (a block deeper than wide softens as a
+//   column: at 10 a wide, -8%);
+// - dynamics: rho 100 (P-wave transit of the depth 2.8 ms, t_c 24 ms); rho 10 changes F_max by
+//   +0.5% and t_c by -0.2%;
+// - penalty (solver.penalty_scale 1, the default): the stiffness of the element under each node,
+//   so the penalty gap is proportional to the element thickness: a discretization error of this
+//   contact, and the largest one here (it softens: at N = 3, -2.3% of the -2.0% F_max error and
+//   +4.5% of the +5.3% t_c error, from penalty_scale 1, 2, 3).
 // The mesh is uniform, a / N, out to 1.5 a under the impact point and grows by 30% per element
-// beyond (graded_line cannot make a uniform core, so the model's nodes are moved onto these
-// lines); the force is the impactor's at every cycle, so no output sampling enters the peak or
-// the duration. Written (N = 2, 3, 4 elements per contact radius):
-//   elements   F_max    t_c
-//     3375    -2.74%  +8.17%
-//     5832    -2.01%  +5.28%
-//     8000    -1.40%  +3.69%
-// both about first order in a / N, extrapolating to -0.1% and -0.8%.
+// beyond, to 50 a in width and depth (graded_line cannot make a uniform core, so the model's
+// nodes are moved onto these lines). The force is the impactor's at every cycle, so no output
+// sampling enters the peak or the duration. Written (N elements per contact radius; N = 6 and 8
+// from the bench):
+//    N  elements   F_max    t_c
+//    2     3375   -2.74%  +8.17%
+//    3     5832   -2.01%  +5.28%
+//    4     8000   -1.40%  +3.69%
+//    6    15625   -0.77%  +2.13%
+//    8    24389   -0.39%  +1.29%
+// about first order in 1 / N; from N = 6 and 8 the limits are near +0.7% and -1.2%, the size of
+// the modelling errors above, so beyond N ~ 10 the F_max error would pass zero and stop falling.
 struct HertzRun {
     double peak_force_error, duration_error, energy_error, hourglass_share;
 };

@@ -2,6 +2,7 @@
 #include "studies/runner/summary.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -47,6 +48,40 @@ Schema crush_chart_schema() {
                "crush depth the padding offers (usable thickness); when given, each curve is checked at the "
                "reference velocities and its highest admissible velocity is reported")
         .make_optional().above(0.0).at_most(10.0);
+    // FE curves.
+    Schema material;
+    material.string("name", "the material's name in the legend and the tables (e.g. seed_rigid_foam)").file_safe_name();
+    material.string("model", "a head_impact study file (relative to this one): headform, padding with this material, "
+                             "solver; its thickness and velocity are set by the search");
+    s.tables("fe.materials", std::move(material),
+             "padding materials whose minimum thickness is found with fe_head, one [[fe.materials]] section each; "
+             "none: only the ideal curves")
+        .make_optional()
+        .items(1, 8);
+    s.quantities("fe.velocities", Dimension::Velocity, "impact velocities of the FE points (each a root search)")
+        .default_texts({"10 ft/s", "20 ft/s", "30 ft/s", "40 ft/s", "50 ft/s"})
+        .above(0.0)
+        .at_most(100.0)
+        .items(1, 40);
+    s.strings("fe.limits", "names of the [[limits]] searched for (empty: every limit)").default_texts({}).items(0, 12);
+    s.string("fe.response", "the HIC of the FE run held at the limit: hic (unlimited window), hic36 or hic15")
+        .default_text("hic")
+        .one_of({"hic", "hic36", "hic15"});
+    s.string("fe.thickness_key", "the model key of the thickness searched over").default_text("padding.layers[1].thickness");
+    s.string("fe.velocity_key", "the model key of the impact velocity").default_text("headform.velocity");
+    s.quantity("fe.thickness_min", Dimension::Length, "thinnest padding the search may try").default_text("5 mm").above(0.0);
+    s.quantity("fe.thickness_max", Dimension::Length, "thickest padding the search may try (above fe.thickness_min)")
+        .default_text("0.6 m")
+        .above(0.0)
+        .at_most(10.0);
+    s.number("fe.hic_tolerance", "a thickness is accepted when its HIC is within this fraction of the limit")
+        .default_value(0.02)
+        .above(0.0)
+        .at_most(0.5);
+    s.quantity("fe.thickness_tolerance", Dimension::Length, "or when the bracket is narrower than this")
+        .default_text("0.5 mm")
+        .above(0.0);
+    s.integer("fe.threads", "searches run at once (each FE run single-threaded); 0: every core").default_value(0).at_least(0).at_most(1024);
     return s;
 }
 
@@ -90,10 +125,11 @@ core::CsvTable curves_table(const CrushChartResult& r) {
     return t;
 }
 
-core::LineChart chart_of(const CrushChartInputs& inputs, const CrushChartResult& r) {
+core::LineChart chart_of(const CrushChartInputs& inputs, const CrushChartResult& r, const FeCrushResult* fe) {
     static const int palette[] = {0, 1, 2, 3, 4, 5, 6, 8, 9};  // core::write_chart's palette, grey (7) left out
     core::LineChart chart;
-    chart.title = "Minimum crush of an ideal padding (seed eq. 3.4)";
+    chart.title = fe ? "Minimum crush: ideal padding (seed eq. 3.4) and FE padding materials"
+                     : "Minimum crush of an ideal padding (seed eq. 3.4)";
     chart.x_label = "impact velocity (m/s)";
     chart.y_label = "minimum crush (m)";
     chart.x2 = core::SecondaryAxis{1.0 / ft, "impact velocity (ft/s)"};
@@ -120,13 +156,101 @@ core::LineChart chart_of(const CrushChartInputs& inputs, const CrushChartResult&
         a.color = 7;  // grey
         chart.series.push_back(std::move(a));
     }
+    if (fe) {
+        static const int fe_palette[] = {5, 4, 9, 8, 6};  // brown, purple, cyan, olive, pink
+        for (std::size_t ci = 0; ci < fe->curves.size(); ++ci) {
+            const FeCrushCurve& c = fe->curves[ci];
+            std::size_t mi = 0, li = 0;
+            while (inputs.fe.materials[mi].name != c.material) ++mi;
+            while (inputs.limits[li].name != c.limit) ++li;
+            core::Series s;
+            s.label = "FE: " + c.material + ", HIC " + fmt("%g", c.hic);
+            for (std::size_t i = 0; i < c.velocity.size(); ++i)
+                if (c.points[i].converged) {
+                    s.x.push_back(c.velocity[i]);
+                    s.y.push_back(c.points[i].x);
+                }
+            if (s.x.empty()) continue;
+            s.style = core::LineStyle::LinePoints;
+            s.color = fe_palette[mi % std::size(fe_palette)] + 0 * static_cast<int>(li);
+            chart.series.push_back(std::move(s));
+        }
+    }
     chart.x_range = std::make_pair(r.velocity.front(), r.velocity.back());
     // core::write_chart puts the legend in the top right corner, where these curves end: leave
     // the upper part of the plot to the legend.
     double top = inputs.available_crush.value_or(0.0);
     for (const CrushCurve& c : r.curves) top = std::max(top, c.crush.back());
+    if (fe)
+        for (const FeCrushCurve& c : fe->curves)
+            for (const auto& p : c.points)
+                if (p.converged) top = std::max(top, p.x);
     chart.y_range = std::make_pair(0.0, top * (1.25 + 0.1 * static_cast<double>(chart.series.size())));
     return chart;
+}
+
+// One row per FE point of a curve: where its search ended and how.
+core::CsvTable fe_table(const FeCrushCurve& c) {
+    core::CsvTable t;
+    t.names = {"velocity", "velocity_ft_s", "thickness", "thickness_in", "hic", "converged", "fe_runs", "ideal_crush",
+               "ratio_to_ideal"};
+    t.units = {"m/s", "ft/s", "m", "in", "1", "1", "1", "m", "1"};
+    t.columns.resize(t.names.size());
+    for (std::size_t i = 0; i < c.velocity.size(); ++i) {
+        const doe::RootResult& p = c.points[i];
+        const double nan = std::nan("");
+        const std::vector<double> row = {c.velocity[i], c.velocity[i] / ft, p.converged ? p.x : nan,
+                                         p.converged ? p.x / in : nan, p.value, p.converged ? 1.0 : 0.0,
+                                         static_cast<double>(p.evaluations), c.ideal_crush[i],
+                                         p.converged ? p.x / c.ideal_crush[i] : nan};
+        for (std::size_t k = 0; k < row.size(); ++k) t.columns[k].push_back(row[k]);
+    }
+    return t;
+}
+
+nlohmann::json fe_json(const FeCrushResult& fe) {
+    nlohmann::json curves = nlohmann::json::array();
+    for (const FeCrushCurve& c : fe.curves) {
+        nlohmann::json points = nlohmann::json::array();
+        for (std::size_t i = 0; i < c.velocity.size(); ++i) {
+            const doe::RootResult& p = c.points[i];
+            points.push_back({{"velocity_m_s", c.velocity[i]},
+                              {"converged", p.converged},
+                              {"thickness_m", p.converged ? nlohmann::json(p.x) : nlohmann::json(nullptr)},
+                              {"hic", p.value},
+                              {"fe_runs", p.evaluations},
+                              {"ideal_crush_m", c.ideal_crush[i]},
+                              {"message", p.message}});
+        }
+        curves.push_back({{"material", c.material}, {"limit", c.limit}, {"hic_limit", c.hic}, {"points", points}});
+    }
+    return {{"curves", curves}, {"fe_runs", fe.runs}, {"reused_runs", fe.reused}, {"wall_time_s", fe.wall_time}};
+}
+
+std::string fe_report(const CrushChartInputs& inputs, const FeCrushResult& fe) {
+    std::string md = "## Real padding materials (fe_head)\n\n";
+    md += "For each material, limit and velocity, the least thickness of the padding whose FE head-impact run keeps " +
+          inputs.fe.response + " at the limit (within " + fmt("%g", 100.0 * inputs.fe.hic_tolerance) +
+          "%), found by a bracketing root search over thickness (Brent), the searches in parallel. Each material is "
+          "its own head_impact model:\n\n";
+    for (const auto& m : inputs.fe.materials) md += "- " + m.name + ": `" + m.model.string() + "`\n";
+    md += "\n" + std::to_string(fe.runs) + " FE runs in " + fmt("%.1f", fe.wall_time) + " s of wall time (" +
+          std::to_string(fe.reused) + " reused from fe_runs.csv). Drawn on the chart as points joined by lines; "
+          "data per curve in fe_crush_<material>_<limit>.csv.\n\n";
+    md += "| material | limit | velocity (ft/s) | thickness (m) | (in) | HIC there | x ideal crush | FE runs | note |\n"
+          "|---|---|---|---|---|---|---|---|---|\n";
+    for (const FeCrushCurve& c : fe.curves)
+        for (std::size_t i = 0; i < c.velocity.size(); ++i) {
+            const doe::RootResult& p = c.points[i];
+            md += "| " + c.material + " | " + c.limit + " (" + fmt("%g", c.hic) + ") | " + fmt("%.1f", c.velocity[i] / ft) + " | " +
+                  (p.converged ? fmt("%.4f", p.x) + " | " + fmt("%.2f", p.x / in) : std::string("- | -")) + " | " +
+                  fmt("%.0f", p.value) + " | " + (p.converged ? fmt("%.2f", p.x / c.ideal_crush[i]) : std::string("-")) + " | " +
+                  std::to_string(p.evaluations) + " | " + (p.converged ? std::string() : p.message) + " |\n";
+        }
+    md += "\nA real padding needs more than the ideal crush: its force builds up instead of starting at the plateau, "
+          "it rises as the foam densifies, and the head must stop before the padding bottoms out on the backing. "
+          "Where no thickness in the search range meets the limit the row says why; every FE run is in fe_runs.csv.\n";
+    return md;
 }
 
 struct ReferencePoint {
@@ -228,7 +352,15 @@ StudyOutcome run_crush_chart(const StudyFile& study, ResultDir& results, const P
     progress(0.3, "writing crush_chart.csv");
     results.write_csv("crush_chart.csv", curves_table(r));
     progress(0.5, "drawing crush_chart.svg and .png");
-    results.write_chart("crush_chart", chart_of(inputs, r));
+    std::optional<FeCrushResult> fe;
+    if (!inputs.fe.materials.empty()) {
+        progress(0.05, "FE root searches over thickness");
+        FeCrushSpec spec = inputs.fe;
+        spec.cache = results.directory() / "fe_runs.csv";
+        fe = compute_fe_crush_curves(spec);
+        for (const FeCrushCurve& c : fe->curves) results.write_csv("fe_crush_" + c.material + "_" + c.limit + ".csv", fe_table(c));
+    }
+    results.write_chart("crush_chart", chart_of(inputs, r, fe ? &*fe : nullptr));
 
     nlohmann::json curves = nlohmann::json::array();
     for (const CrushCurve& c : r.curves) {
@@ -285,10 +417,12 @@ StudyOutcome run_crush_chart(const StudyFile& study, ResultDir& results, const P
                                 " in) at those velocities");
     }
     progress(0.8, "writing report.md and summary.json");
-    results.write_text("report.md", report_markdown(study, inputs, r, refs));
+    std::string md = report_markdown(study, inputs, r, refs);
+    if (fe) md += fe_report(inputs, *fe);
+    results.write_text("report.md", md);
     write_summary(study, results, {
         {"inputs", study.values.to_json()},
-        {"outputs", {{"curves", curves}, {"reference", reference}}},
+        {"outputs", {{"curves", curves}, {"reference", reference}, {"fe", fe ? fe_json(*fe) : nlohmann::json(nullptr)}}},
         {"checks", checks},
         {"pass", has_checks ? nlohmann::json(all_pass) : nlohmann::json(nullptr)},
     });
@@ -321,6 +455,42 @@ CrushChartInputs CrushChartInputs::from(const Values& v) {
     in.gravity = v.number("hic.gravity");
     in.reference_velocities = v.numbers("report.reference_velocities");
     if (v.has("padding.available_crush")) in.available_crush = v.number("padding.available_crush");
+    const std::filesystem::path here = std::filesystem::path(v.file()).parent_path();
+    FeCrushSpec& fe = in.fe;
+    std::set<std::string> materials;
+    static const std::vector<Values> none;
+    for (const Values& t : v.has("fe.materials") ? v.tables("fe.materials") : none) {
+        if (!materials.insert(t.string("name")).second)
+            throw t.error("name", "\"" + t.string("name") + "\" names two materials; give each its own name");
+        fe.materials.push_back({t.string("name"), here / t.string("model")});
+    }
+    const auto& wanted = v.strings("fe.limits");
+    for (const std::string& w : wanted)
+        if (!names.count(w)) throw v.error("fe.limits", "\"" + w + "\" is not the name of a [[limits]] section");
+    for (const Limit& l : in.limits)
+        if (wanted.empty() || std::find(wanted.begin(), wanted.end(), l.name) != wanted.end())
+            fe.limits.push_back({l.name, l.hic});
+    fe.velocities = v.numbers("fe.velocities");
+    fe.response = v.string("fe.response");
+    fe.thickness_key = v.string("fe.thickness_key");
+    fe.velocity_key = v.string("fe.velocity_key");
+    fe.thickness_min = v.number("fe.thickness_min");
+    fe.thickness_max = v.number("fe.thickness_max");
+    if (!(fe.thickness_max > fe.thickness_min))
+        throw v.error("fe.thickness_max", "must be above fe.thickness_min (" + fmt("%g", fe.thickness_min) + " m)");
+    fe.hic_tolerance = v.number("fe.hic_tolerance");
+    fe.thickness_tolerance = v.number("fe.thickness_tolerance");
+    fe.threads = static_cast<int>(v.integer("fe.threads"));
+    fe.gravity = in.gravity;
+    for (std::size_t i = 0; i < fe.materials.size(); ++i) {
+        FeCrushSpec one = fe;
+        one.materials = {fe.materials[i]};
+        try {
+            check_fe_crush(one);
+        } catch (const Error& e) {
+            throw v.tables("fe.materials")[i].error("model", e.what());
+        }
+    }
     return in;
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "studies/runner/fe_crush_curves.hpp"
 #include "studies/runner/schema.hpp"
 
 namespace crushpad::studies {
@@ -25,6 +26,8 @@ struct CrushChartInputs {
     double gravity = 0.0;         ///< m/s^2: the g of eq. 3.4 (the seed used 9.81)
     std::vector<double> reference_velocities;  ///< m/s
     std::optional<double> available_crush;     ///< m
+    /// FE curves for real padding materials ([fe] and [[fe.materials]]); no materials: none.
+    FeCrushSpec fe;
 
     /// From validated values; Errors for checks across keys (velocity.max > velocity.min, ...).
     static CrushChartInputs from(const Values& values);

@@ -1,0 +1,162 @@
+#include "studies/runner/fe_crush_curves.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <mutex>
+
+#include "core/crush.hpp"
+#include "core/error.hpp"
+#include "doe/case_table.hpp"
+#include "fe_head/head_impact.hpp"
+#include "studies/runner/head_impact_responses.hpp"
+#include "studies/runner/kind_head_impact.hpp"
+#include "studies/runner/model_template.hpp"
+
+namespace crushpad::studies {
+namespace {
+
+std::vector<ModelTemplate> load_models(const FeCrushSpec& spec) {
+    std::vector<ModelTemplate> models;
+    for (const auto& m : spec.materials) {
+        models.emplace_back(m.model);
+        const ModelTemplate& t = models.back();
+        if (t.base().kind == nullptr || t.base().kind->name != "head_impact")
+            throw Error(m.model.string() + " (material \"" + m.name + "\") is not a head_impact study");
+        t.key(spec.thickness_key);
+        t.key(spec.velocity_key);
+    }
+    return models;
+}
+
+// The runs already made, and the table new ones are appended to (crash-safe, one line each).
+class RunCache {
+public:
+    RunCache(const FeCrushSpec& spec) : response_(spec.response) {
+        if (spec.cache.empty()) return;
+        std::vector<std::string> names;
+        for (const auto& m : spec.materials) names.push_back(m.name);
+        factors_ = {doe::Factor::categorical("material", names), doe::Factor::continuous("velocity", 0.0, 1e3, "m/s"),
+                    doe::Factor::continuous("thickness", 0.0, 1e3, "m")};
+        for (const doe::CaseRecord& r : doe::read_case_table(spec.cache, factors_, {response_})) {
+            stored_[key(r.input.choice("material"), r.input.value("velocity"), r.input.value("thickness"))] = r;
+            next_index_ = std::max(next_index_, r.input.index + 1);
+        }
+        writer_ = std::make_unique<doe::CaseTableWriter>(spec.cache, factors_, std::vector<std::string>{response_});
+    }
+
+    // The response of a run, from the table or by running it.
+    double get(const std::string& material, double velocity, double thickness, const std::function<double()>& run) {
+        const std::string k = key(material, velocity, thickness);
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            const auto it = stored_.find(k);
+            if (it != stored_.end()) {
+                ++reused_;
+                if (it->second.status != doe::CaseStatus::Ok) throw Error(it->second.error);
+                return it->second.responses.scalars.at(response_);
+            }
+        }
+        doe::CaseRecord rec;
+        rec.input.values = {{"velocity", velocity}, {"thickness", thickness}};
+        rec.input.choices = {{"material", material}};
+        const auto start = std::chrono::steady_clock::now();
+        std::string error;
+        double value = std::nan("");
+        try {
+            value = run();
+            rec.responses.scalars[response_] = value;
+        } catch (const std::exception& e) {
+            error = e.what();
+            rec.status = doe::CaseStatus::Failed;
+            rec.error = error;
+        }
+        rec.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            ++runs_;
+            rec.input.index = next_index_++;
+            if (writer_) writer_->append(rec);
+            stored_[k] = rec;
+        }
+        if (!error.empty()) throw Error(error);
+        return value;
+    }
+
+    int runs() const { return runs_; }
+    int reused() const { return reused_; }
+
+private:
+    static std::string key(const std::string& material, double velocity, double thickness) {
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "|%a|%a", velocity, thickness);
+        return material + buf;
+    }
+    std::string response_;
+    std::vector<doe::Factor> factors_;
+    std::map<std::string, doe::CaseRecord> stored_;
+    std::unique_ptr<doe::CaseTableWriter> writer_;
+    std::mutex mutex_;
+    int next_index_ = 0, runs_ = 0, reused_ = 0;
+};
+
+}  // namespace
+
+void check_fe_crush(const FeCrushSpec& spec) { load_models(spec); }
+
+FeCrushResult compute_fe_crush_curves(const FeCrushSpec& spec) {
+    const auto start = std::chrono::steady_clock::now();
+    const std::vector<ModelTemplate> models = load_models(spec);
+    RunCache cache(spec);
+    FeCrushResult result;
+    std::vector<doe::RootProblem> problems;
+    for (std::size_t mi = 0; mi < models.size(); ++mi)
+        for (const auto& limit : spec.limits) {
+            FeCrushCurve curve;
+            curve.material = spec.materials[mi].name;
+            curve.limit = limit.name;
+            curve.hic = limit.hic;
+            for (double v : spec.velocities) {
+                curve.velocity.push_back(v);
+                const double ideal = core::min_crush_ideal(v, limit.hic, spec.gravity);
+                curve.ideal_crush.push_back(ideal);
+                const ModelTemplate* model = &models[mi];
+                const std::string material = curve.material;
+                doe::RootProblem p;
+                p.target = limit.hic;
+                p.response = [&spec, &cache, model, material, v](double thickness) {
+                    return cache.get(material, v, thickness, [&] {
+                        const ModelKey tk = model->key(spec.thickness_key), vk = model->key(spec.velocity_key);
+                        char label[160];
+                        std::snprintf(label, sizeof label, "%s (%.4g m at %.4g m/s)", model->file().string().c_str(), thickness, v);
+                        const HeadImpactInputs in = head_impact_inputs(model->with({{tk, thickness}, {vk, v}}, label).values);
+                        return head_impact_responses(fe::run_head_impact(in.spec)).at(spec.response);
+                    });
+                };
+                // A real padding needs more than the ideal crush: start the bracket there.
+                p.options.lo = std::clamp(ideal, spec.thickness_min, spec.thickness_max);
+                p.options.hi = std::clamp(2.0 * ideal + 0.01, spec.thickness_min, spec.thickness_max);
+                if (!(p.options.hi > p.options.lo)) p.options.lo = 0.5 * p.options.hi;
+                p.options.min_x = spec.thickness_min;
+                p.options.max_x = spec.thickness_max;
+                p.options.x_tolerance = spec.thickness_tolerance;
+                p.options.f_tolerance = spec.hic_tolerance * limit.hic;
+                p.options.max_evaluations = 16;
+                problems.push_back(std::move(p));
+            }
+            result.curves.push_back(std::move(curve));
+        }
+    const std::vector<doe::RootResult> roots = doe::find_roots(problems, spec.threads);
+    std::size_t k = 0;
+    for (auto& c : result.curves)
+        for (std::size_t i = 0; i < c.velocity.size(); ++i) c.points.push_back(roots[k++]);
+    result.runs = cache.runs();
+    result.reused = cache.reused();
+    result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+}
+
+}  // namespace crushpad::studies

@@ -228,21 +228,21 @@ HertzOutcome run_model(const Model& model, const HertzCase& c) {
 HertzOutcome run_case(const HertzCase& c) { return run_model(hertz_model(c), c); }
 
 void print_row(const char* label, const HertzOutcome& o) {
-    std::printf("  %-34s %7zu %7zu %+8.2f%% %+8.2f%%   %.3f%%  %.2f%%  %6.1f s\n", label,
+    std::printf("  %-40s %7zu %7zu %+8.2f%% %+8.2f%%   %.3f%%  %.2f%%  %6.1f s\n", label,
                 o.elements, o.cycles, 100 * o.peak_error, 100 * o.duration_error,
                 100 * o.energy_error, 100 * o.hourglass_share, o.wall);
     std::fflush(stdout);  // rows come minutes apart
 }
 
 void print_header(const char* title) {
-    std::printf("\n%s\n  %-34s %7s %7s %9s %9s %8s %6s %8s\n", title, "case", "elems", "cycles",
+    std::printf("\n%s\n  %-40s %7s %7s %9s %9s %8s %6s %8s\n", title, "case", "elems", "cycles",
                 "F_max", "t_c", "energy", "hg", "wall");
 }
 
 void print_layer(const char* what, const HertzCase& c) {
     const HertzTheory th = hertz_theory(c);
     const Impact lt = layer_theory(c, c.depth_radii * th.contact_radius);
-    std::printf("  %-34s %31s %+8.2f%% %+8.2f%%   (bonded layer, Dimitriadis 2002)\n", what, "",
+    std::printf("  %-40s %31s %+8.2f%% %+8.2f%%   (bonded layer, Dimitriadis 2002)\n", what, "",
                 100 * (lt.peak_force / th.peak_force - 1), 100 * (lt.duration / th.duration - 1));
 }
 

@@ -213,7 +213,9 @@ HeadImpactResult run_head_impact(const HeadImpactSpec& spec) {
         for (int d = 0; d < 3; ++d) {
             cur.x[d] = is.position[d];
             cur.v[d] = is.velocity[d];
-            cur.f[d] = is.force[d] * sym;
+            // A component the symmetry planes hold cancels between the quarters of the full model.
+            const bool held = (model.impactor->fixed >> d) & 1u;
+            cur.f[d] = held ? 0.0 : is.force[d] * sym;
         }
         while (next_sample <= cur.t && next_sample <= end_time) {
             samples.push_back(interpolate(prev, cur, next_sample));

@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 
 #include "core/crush.hpp"
 #include "core/error.hpp"
@@ -18,6 +19,8 @@
 
 namespace crushpad::studies {
 namespace {
+
+constexpr double failed_run_hic = 1e7;
 
 std::vector<ModelTemplate> load_models(const FeCrushSpec& spec) {
     std::vector<ModelTemplate> models;
@@ -86,7 +89,20 @@ public:
         return value;
     }
 
+    // As get(), but a run that fails (the padding crushed flat: an inverted element) counts as
+    // a HIC far above any limit, so that the search moves on to thicker padding.
+    double get_or_failed(const std::string& material, double velocity, double thickness, const std::function<double()>& run) {
+        try {
+            return get(material, velocity, thickness, run);
+        } catch (const Error&) {
+            std::lock_guard<std::mutex> lock(mutex_);
+            ++failed_;
+            return failed_run_hic;
+        }
+    }
+
     int runs() const { return runs_; }
+    int failed() const { return failed_; }
     int reused() const { return reused_; }
 
 private:
@@ -100,8 +116,29 @@ private:
     std::map<std::string, doe::CaseRecord> stored_;
     std::unique_ptr<doe::CaseTableWriter> writer_;
     std::mutex mutex_;
-    int next_index_ = 0, runs_ = 0, reused_ = 0;
+    int next_index_ = 0, runs_ = 0, reused_ = 0, failed_ = 0;
 };
+
+// Brent ends at HIC within the tolerance of the limit, or inside a bracket narrower than the
+// thickness tolerance at either end. In the second case a padding must pass: report the thinnest
+// evaluated thickness at or above which every evaluated one passes. On the
+// cliff of a padding that bottoms out (HIC from thousands to tens within a millimetre) the two
+// ends differ much in HIC and little in thickness.
+doe::RootResult passing_side(doe::RootResult r, double limit, double tolerance) {
+    if (!r.converged || std::abs(r.value - limit) <= tolerance * limit) return r;
+    std::vector<std::pair<double, double>> h = r.history;
+    std::sort(h.begin(), h.end());
+    std::optional<std::size_t> first_pass;
+    for (std::size_t i = h.size(); i-- > 0;) {
+        if (h[i].second > limit) break;
+        first_pass = i;
+    }
+    if (first_pass) {
+        r.x = h[*first_pass].first;
+        r.value = h[*first_pass].second;
+    }
+    return r;
+}
 
 }  // namespace
 
@@ -128,7 +165,7 @@ FeCrushResult compute_fe_crush_curves(const FeCrushSpec& spec) {
                 doe::RootProblem p;
                 p.target = limit.hic;
                 p.response = [&spec, &cache, model, material, v](double thickness) {
-                    return cache.get(material, v, thickness, [&] {
+                    return cache.get_or_failed(material, v, thickness, [&] {
                         const ModelKey tk = model->key(spec.thickness_key), vk = model->key(spec.velocity_key);
                         char label[160];
                         std::snprintf(label, sizeof label, "%s (%.4g m at %.4g m/s)", model->file().string().c_str(), thickness, v);
@@ -152,8 +189,9 @@ FeCrushResult compute_fe_crush_curves(const FeCrushSpec& spec) {
     const std::vector<doe::RootResult> roots = doe::find_roots(problems, spec.threads);
     std::size_t k = 0;
     for (auto& c : result.curves)
-        for (std::size_t i = 0; i < c.velocity.size(); ++i) c.points.push_back(roots[k++]);
+        for (std::size_t i = 0; i < c.velocity.size(); ++i) c.points.push_back(passing_side(roots[k++], c.hic, spec.hic_tolerance));
     result.runs = cache.runs();
+    result.failed = cache.failed();
     result.reused = cache.reused();
     result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return result;

@@ -48,14 +48,19 @@ struct FeCrushResult {
     std::vector<FeCrushCurve> curves;  ///< material-major, then limit
     int runs = 0;         ///< FE runs made in this call
     int reused = 0;       ///< taken from the cache
+    int failed = 0;       ///< runs that failed (the padding crushed flat), counted as HIC 1e7
     double wall_time = 0.0;
 };
 
 /// Checks the model files and keys (Error naming what is wrong) without running anything.
 void check_fe_crush(const FeCrushSpec& spec);
 
-/// Runs the searches. A search that cannot bracket the limit (HIC above it at thickness_max, or
-/// below it at thickness_min) ends with converged = false and says which.
+/// Runs the searches. A converged point has HIC within hic_tolerance of the limit or, where HIC
+/// jumps across the limit within thickness_tolerance, is the thinnest evaluated thickness at and
+/// above which every evaluated thickness passes (value: its HIC). A run that fails (an inverted element: the
+/// padding crushed flat) counts as HIC 1e7, i.e. too thin. A search that cannot bracket the
+/// limit (HIC above it at thickness_max, or below it at thickness_min) ends with converged =
+/// false and says which.
 FeCrushResult compute_fe_crush_curves(const FeCrushSpec& spec);
 
 }  // namespace crushpad::studies

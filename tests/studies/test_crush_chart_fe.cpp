@@ -89,8 +89,8 @@ TEST(FeCrushCurves, TheThicknessFoundHoldsHicAtTheLimitAndARerunReusesEveryRun) 
         // An independent run at the thickness found gives the HIC the search reported, at the limit.
         const double hic = hic_at(spec, p.x, c.velocity[i]);
         EXPECT_DOUBLE_EQ(hic, p.value);
-        EXPECT_TRUE(std::abs(hic / 1000.0 - 1.0) <= spec.hic_tolerance || p.message.find("bracket") != std::string::npos)
-            << p.message;
+        // This smooth material has a thickness with HIC within the tolerance of the limit.
+        EXPECT_NEAR(hic / 1000.0, 1.0, spec.hic_tolerance) << p.message;
         EXPECT_GT(p.x, c.ideal_crush[i]);
         EXPECT_DOUBLE_EQ(c.ideal_crush[i], core::min_crush_ideal(c.velocity[i], 1000.0, spec.gravity));
     }

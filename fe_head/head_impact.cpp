@@ -156,6 +156,7 @@ Model build_head_impact_model(const HeadImpactSpec& spec) {
     model.controls.bulk_viscosity_quadratic = s.bulk_viscosity_quadratic;
     model.controls.min_time_step = s.min_time_step;
     model.controls.mass_scaling_time_step = s.mass_scaling_time_step;
+    model.controls.element = s.element;
     model.contact.penalty_scale = s.penalty_scale;
     model.contact.friction = s.friction;
     return model;

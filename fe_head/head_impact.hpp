@@ -77,6 +77,9 @@ struct SolverSpec {
     /// Selective mass scaling: the smallest step crushed elements may set, s, >= 0 (0 = off)
     /// [mass_scaling_time_step]
     double mass_scaling_time_step = 0.0;
+    /// ["one_point"/"selective_reduced"] [element]; selective_reduced ignores the hourglass
+    /// settings (it has no hourglass modes) and costs about 5 times as much per element.
+    ElementFormulation element = ElementFormulation::OnePoint;
 };
 
 struct OutputSpec {
@@ -145,9 +148,11 @@ HeadImpactResult run_head_impact(const HeadImpactSpec& spec);
 /// The solver model run_head_impact builds (for inspection and benchmarks); spec must be valid.
 Model build_head_impact_model(const HeadImpactSpec& spec);
 
-/// Names used in study files: "rigid_sphere" ..., "stiffness" ..., "free" ...; Error otherwise.
+/// Names used in study files: "rigid_sphere" ..., "stiffness" ..., "one_point" ..., "free" ...;
+/// Error otherwise.
 HeadformKind headform_kind_from_string(const std::string& name);
 HourglassForm hourglass_form_from_string(const std::string& name);
+ElementFormulation element_formulation_from_string(const std::string& name);
 EdgeCondition edge_condition_from_string(const std::string& name);
 
 }  // namespace crushpad::fe

@@ -44,6 +44,13 @@ HourglassForm hourglass_form_from_string(const std::string& name) {
     throw Error("hourglass form \"" + name + "\" is not known: use stiffness or viscous");
 }
 
+ElementFormulation element_formulation_from_string(const std::string& name) {
+    if (name == "one_point") return ElementFormulation::OnePoint;
+    if (name == "selective_reduced") return ElementFormulation::SelectiveReduced;
+    throw Error("element formulation \"" + name +
+                "\" is not known: use one_point or selective_reduced");
+}
+
 EdgeCondition edge_condition_from_string(const std::string& name) {
     if (name == "free") return EdgeCondition::Free;
     if (name == "fixed") return EdgeCondition::Fixed;

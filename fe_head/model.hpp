@@ -19,6 +19,14 @@ enum class HourglassForm {
     Stiffness,  ///< Flanagan-Belytschko stiffness form (LS-DYNA IHQ 4-5 family), the default
 };
 
+enum class ElementFormulation {
+    OnePoint,          ///< one-point hex8 with Flanagan-Belytschko hourglass control, the default
+    /// Fully integrated hex8 (2 x 2 x 2 Gauss points) with a mean-dilatation (B-bar) volumetric
+    /// part: no hourglass modes, so no hourglass control (the hourglass settings are ignored);
+    /// about 5 times the cost per element. For checking hourglass effects (hex8_selective.hpp).
+    SelectiveReduced,
+};
+
 struct SolverControls {
     double end_time = 0.05;               ///< s, > 0
     double time_step_safety = 0.9;        ///< fraction of the stable step, (0, 1]
@@ -32,6 +40,7 @@ struct SolverControls {
     /// Crushed foam elements flatten and would otherwise shrink the step a hundredfold; their
     /// added mass is reported and momentum is conserved when it is added.
     double mass_scaling_time_step = 0.0;
+    ElementFormulation element = ElementFormulation::OnePoint;
 };
 
 struct ContactControls {

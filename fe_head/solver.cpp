@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "fe_head/element_forces_selective.hpp"
 #include "fe_head/hex8.hpp"
 
 namespace crushpad::fe {
@@ -81,6 +82,8 @@ Solver::Solver(const Model& model) : controls_(model.controls), contact_(model.c
     el.fz.assign(8 * ne, 0.0);
 
     // Reference volumes and lumped masses (an eighth of each element to each corner).
+    const bool selective = controls_.element == ElementFormulation::SelectiveReduced;
+    if (selective) points_ = selective_reduced_points(ne);
     std::vector<double> modulus_over_volume(ne);
     for (std::size_t e = 0; e < ne; ++e) {
         double x[8], y[8], z[8], b[3][8], vol;
@@ -90,7 +93,9 @@ Solver::Solver(const Model& model) : controls_(model.controls), contact_(model.c
             y[k] = nd.y[n];
             z[k] = nd.z[n];
         }
-        if (!(hex8::centre_gradient(x, y, z, b, vol) > 0.0))
+        const double det = hex8::centre_gradient(x, y, z, b, vol);
+        if (selective) vol = selective_reduced_volume(x, y, z);  // 0 if inverted at a point
+        if (!(det > 0.0 && vol > 0.0))
             throw Error("the mesh's " + where(el, nd, e) +
                         " is inverted or degenerate (Jacobian <= 0): check the node order "
                         "(hex8.hpp) and the block dimensions");
@@ -175,6 +180,11 @@ Solver::Solver(const Model& model) : controls_(model.controls), contact_(model.c
 // Stress update to t^n (strain increment over dt_strain = dt^(n-1/2) with the velocities
 // v^(n-1/2) on the geometry x^n), corner forces f^n and each element's stable step.
 void Solver::compute_element_forces(double dt_strain) {
+    if (controls_.element == ElementFormulation::SelectiveReduced) {
+        selective_reduced_element_forces(controls_, materials_.data(), nodes_, dt_strain,
+                                         elements_, points_);
+        return;
+    }
     ElementState& el = elements_;
     const NodeState& nd = nodes_;
     const auto ne = static_cast<std::ptrdiff_t>(el.material.size());

@@ -1,7 +1,8 @@
 #pragma once
 // Explicit central-difference time integration of a Model (updated Lagrangian, one-point hex8,
 // Flanagan-Belytschko hourglass control, Jaumann stress rate, bulk viscosity, penalty contact
-// against a rigid impactor). One cycle reads like the algorithm:
+// against a rigid impactor; SolverControls::element selects the selective-reduced hex8 instead).
+// One cycle reads like the algorithm:
 //   compute_element_forces    stress update to t^n, corner forces, element stable steps
 //   compute_contact_forces    impactor vs contact nodes at x^n
 //   stable_time_step          dt^(n+1/2) from elements and contact, times the safety factor
@@ -63,6 +64,8 @@ public:
 
     const NodeState& nodes() const { return nodes_; }
     const ElementState& elements() const { return elements_; }
+    /// Integration-point state of the selective-reduced hex; empty for the one-point element.
+    const PointState& points() const { return points_; }
     const ImpactorState& impactor() const { return impactor_; }
     const std::vector<MaterialModel>& materials() const { return materials_; }
     /// Mass added so far by mass scaling (kg, modelled part); 0 when it is off.
@@ -88,6 +91,7 @@ private:
     std::vector<MaterialModel> materials_;
     NodeState nodes_;
     ElementState elements_;
+    PointState points_;
     ImpactorState impactor_;
     RigidImpactor impactor_shape_;
     bool has_impactor_ = false;

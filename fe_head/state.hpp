@@ -39,6 +39,15 @@ struct ElementState {
     std::vector<double> fx, fy, fz;          ///< corner forces on the nodes, 8 per element (N)
 };
 
+/// Committed state of the integration points of the selective-reduced hex (ElementFormulation::
+/// SelectiveReduced; empty otherwise): 8 points per element, point g of element e at 8 e + g.
+/// Written by the element loop each cycle; the ElementState stress and plastic strain then hold
+/// the volume-weighted mean over the element's points.
+struct PointState {
+    std::vector<double> sxx, syy, szz, sxy, syz, szx;  ///< Cauchy stress at t^n (Pa)
+    std::vector<double> plastic_strain;                ///< J2 equivalent plastic strain
+};
+
 /// The rigid impactor's state (at t^n except the velocity, which is at the half step).
 struct ImpactorState {
     double mass = 0.0;

@@ -1,0 +1,29 @@
+#pragma once
+// The element-force loop of the selective-reduced hex (ElementFormulation::SelectiveReduced):
+// the same outputs as the one-point loop in solver.cpp (corner forces, stable step, internal and
+// plastic energy, inverted flag, element stress), from 8 integration points per element.
+#include <cstddef>
+
+#include "fe_head/material_model.hpp"
+#include "fe_head/model.hpp"
+#include "fe_head/state.hpp"
+
+namespace crushpad::fe {
+
+/// Exact volume of a trilinear hex (sum of the Gauss weights), or 0 when det J <= 0 (or NaN) at
+/// one of its 2 x 2 x 2 Gauss points.
+double selective_reduced_volume(const double x[8], const double y[8], const double z[8]);
+
+/// Zeroed point state for `elements` elements.
+PointState selective_reduced_points(std::size_t elements);
+
+/// Stress update to t^n (strain increment over dt_strain with the velocities v^(n-1/2) on the
+/// geometry x^n) at every integration point, then each element's corner forces f^n, stable step,
+/// volume, energies and mean stress. Each element writes only its own entries: bit-identical at
+/// any thread count. An element with det J <= 0 at a point gets inverted = 1 and time_step 0.
+void selective_reduced_element_forces(const SolverControls& controls,
+                                      const MaterialModel* materials, const NodeState& nodes,
+                                      double dt_strain, ElementState& elements,
+                                      PointState& points);
+
+}  // namespace crushpad::fe

@@ -233,5 +233,188 @@ TEST(SelectiveReduced, PatchTestOnDistortedElements) { run_patch(0.3); }
 
 TEST(SelectiveReduced, PatchTestNearlyIncompressibleMatchesTheOnePointElement) { run_patch(0.4999); }
 
+// Cantilever in plane strain (y held), clamped at x = 0, a tip load P shared by the tip nodes
+// in proportion to their height: static tip deflection from the assembled stiffness, against
+// Timoshenko beam theory delta = P L^3 / (3 E' I) + P L / (kappa G A), E' = E / (1 - nu^2),
+// kappa = 5/6. Returns delta_FE / delta_beam.
+double cantilever_ratio(int nx, int nz, double nu, ElementFormulation element, double hourglass) {
+    const double length = 0.2, height = 0.02, width = 0.02, e = 1e6, load = 0.01;
+    Model model = test::block_model(length, width, height, nx, 1, nz, test::elastic(e, nu, 1000.0));
+    const Assembled a = assemble(model, element, hourglass);
+    const std::size_t nn = model.mesh.num_nodes();
+    std::vector<Eigen::Index> free_dof(3 * nn, -1);
+    Eigen::Index nf = 0;
+    for (std::size_t i = 0; i < nn; ++i)
+        for (std::size_t d = 0; d < 3; ++d)
+            if (model.mesh.x[i] > 0.0 && d != 1) free_dof[3 * i + d] = nf++;
+    Eigen::MatrixXd k(nf, nf);
+    Eigen::VectorXd f = Eigen::VectorXd::Zero(nf);
+    for (std::size_t r = 0; r < 3 * nn; ++r) {
+        if (free_dof[r] < 0) continue;
+        for (std::size_t c = 0; c < 3 * nn; ++c)
+            if (free_dof[c] >= 0)
+                k(free_dof[r], free_dof[c]) = a.stiffness(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c));
+    }
+    const double dz = height / nz;
+    std::vector<std::size_t> tip;
+    for (std::size_t i = 0; i < nn; ++i)
+        if (std::abs(model.mesh.x[i] - length) < 1e-12) {
+            const bool edge = model.mesh.z[i] < 1e-12 || model.mesh.z[i] > height - 1e-12;
+            f(free_dof[3 * i + 2]) = -load * (edge ? 0.5 : 1.0) * dz / height / 2.0;  // 2 nodes across y
+            tip.push_back(i);
+        }
+    const Eigen::VectorXd u = (0.5 * (k + k.transpose())).ldlt().solve(f);
+    double delta = 0.0;
+    for (std::size_t i : tip) delta -= u(free_dof[3 * i + 2]) * (-f(free_dof[3 * i + 2])) / load;
+    const double ep = e / (1 - nu * nu), g = e / (2 * (1 + nu));
+    const double inertia = width * height * height * height / 12.0, area = width * height;
+    const double beam = load * length * length * length / (3 * ep * inertia) + load * length / (5.0 / 6.0 * g * area);
+    return delta / beam;
+}
+
+// Measured (delta / Timoshenko), L/h 10, square elements in the x-z plane:
+//   layers  selective-reduced (nu 0.3 / 0.4999)  one-point, hourglass 0.1 / 0.01
+//     1       1.218 / 1.699                        21.5 / 215
+//     2       1.040 / 1.079                        1.311 / 1.326
+//     4       1.006 / 1.003                        1.060 / 1.062
+// With one layer the one-point element bends only through its hourglass control; the
+// selective-reduced one is too soft there (mean dilatation removes the volumetric stiffness of
+// the linear bending strain, which a single layer cannot pair with the Poisson strain
+// through the height) and converges from above. At nu 0.4999 it converges alike: no locking.
+TEST(SelectiveReduced, CantileverBendsLikeABeamWithoutHourglassControl) {
+    double sr_error[3], op_error[3];
+    const int layers[3] = {1, 2, 4};
+    for (int i = 0; i < 3; ++i) {
+        const int nz = layers[i], nx = 10 * nz;
+        const double sr = cantilever_ratio(nx, nz, 0.3, selective, 0.0);
+        const double sr_incompressible = cantilever_ratio(nx, nz, 0.4999, selective, 0.0);
+        const double op = cantilever_ratio(nx, nz, 0.3, one_point, 0.1);
+        const double op_weak = cantilever_ratio(nx, nz, 0.3, one_point, 0.01);
+        std::printf("cantilever L/h 10, %2d x %d elements, delta / Timoshenko: selective-reduced %.4f "
+                    "(nu 0.4999: %.4f); one-point, stiffness hourglass 0.1 %.4f, 0.01 %.4f\n",
+                    nx, nz, sr, sr_incompressible, op, op_weak);
+        sr_error[i] = std::abs(sr - 1.0);
+        op_error[i] = std::abs(op_weak - 1.0);
+        if (nz == 1) {
+            EXPECT_GT(op_weak, 10.0);  // bending through the hourglass springs alone
+        }
+        if (nz == 4) {
+            EXPECT_LT(std::abs(sr - 1.0), 0.01);
+            EXPECT_LT(std::abs(sr_incompressible - 1.0), 0.01);
+        }
+    }
+    EXPECT_LT(sr_error[1], sr_error[0]);
+    EXPECT_LT(sr_error[2], sr_error[1]);
+    for (int i = 0; i < 3; ++i) EXPECT_LT(3.0 * sr_error[i], op_error[i]);
+}
+
+// Uniaxial compression of one cube at 0.1/s (lateral faces free), as test_single_element.cpp:
+// the J2 bilinear curve in true stress against log strain, at every integration point.
+TEST(SelectiveReduced, J2UniaxialCompressionFollowsTheBilinearCurve) {
+    Material m;
+    m.kind = MaterialKind::J2Plastic;
+    m.density = 1000.0;
+    m.youngs_modulus = 1e6;
+    m.poissons_ratio = 0.3;
+    m.yield_stress = 1e4;
+    m.tangent_modulus = 1e5;
+    const double l = 0.01, rate = 0.1;
+    Model model = test::block_model(l, l, l, 1, 1, 1, m);
+    model.controls.element = selective;
+    model.vz0.assign(8, 0.0);
+    for (std::size_t i = 0; i < 8; ++i) {
+        std::uint8_t f = fix_z;
+        if (model.mesh.x[i] == 0.0) f |= fix_x;
+        if (model.mesh.y[i] == 0.0) f |= fix_y;
+        if (model.mesh.z[i] == l) model.vz0[i] = -rate * l;
+        model.fixed[i] = f;
+    }
+    Solver solver(model);
+    const double ey = m.yield_stress / m.youngs_modulus, a_end = -std::log(0.7);
+    double worst = 0.0, worst_point = 0.0, lateral = 0.0;
+    std::size_t cycles = 0;
+    while (solver.nodes().z[4] > 0.7 * l) {
+        solver.step();
+        ++cycles;
+        const double lz = solver.nodes().z[4] - solver.time_step() * solver.nodes().vz[4];
+        const double a = -std::log(lz / l);
+        const double exact = -(a <= ey ? m.youngs_modulus * a : m.yield_stress + m.tangent_modulus * (a - ey));
+        const auto& el = solver.elements();
+        if (a > 0.05 * a_end) {  // past the first 5% (the start-up ringing), as test_single_element.cpp
+            worst = std::max(worst, std::abs(el.szz[0] - exact) / std::abs(exact));
+            for (std::size_t p = 0; p < 8; ++p)
+                worst_point = std::max(worst_point, std::abs(solver.points().szz[p] - el.szz[0]) / std::abs(exact));
+        }
+        lateral = std::max(lateral, std::abs(el.sxx[0]));
+    }
+    std::printf("J2 uniaxial, selective-reduced: %zu cycles, worst relative stress error %.3e, points "
+                "apart by %.1e, largest lateral stress %.3g Pa\n", cycles, worst, worst_point, lateral);
+    EXPECT_LT(worst, 0.01);
+    EXPECT_LT(worst_point, 1e-9);
+    EXPECT_LT(lateral, 2e-3 * m.yield_stress);
+    EXPECT_GT(solver.elements().plastic_strain[0], 0.2);
+}
+
+// Rigid sphere onto an elastic block (the Hertz case of test_impact_verification.cpp, coarse):
+// total energy conserved, and no hourglass energy at all.
+TEST(SelectiveReduced, ElasticImpactConservesEnergy) {
+    HeadImpactSpec spec;
+    spec.padding.length = 0.32;
+    spec.padding.width = 0.32;
+    spec.padding.quarter_symmetry = true;
+    spec.padding.elements_length = 16;
+    spec.padding.elements_width = 16;
+    spec.padding.grading = 8.0;
+    Material block = test::elastic(1e6, 0.3, 100.0);
+    spec.padding.layers = {PaddingLayer{0.08, 4, block}, PaddingLayer{0.08, 8, block}};
+    spec.headform.radius = 0.05;
+    spec.headform.mass = 0.5;
+    spec.headform.velocity = {0.0, 0.0, -1.0};
+    spec.solver.end_time = 0.03;
+    spec.solver.element = selective;
+    const HeadImpactResult r = run_head_impact(spec);
+    spec.solver.element = one_point;
+    const HeadImpactResult op = run_head_impact(spec);
+    std::printf("elastic impact, %zu elements: energy error selective-reduced %.3f%% (one-point "
+                "%.3f%%), peak force %.2f N (one-point %.2f N), hourglass energy %.3g J (one-point "
+                "%.3g J)\n", r.elements, 100 * r.max_energy_error, 100 * op.max_energy_error,
+                r.contact_force.max(), op.contact_force.max(), r.energy_hourglass.max(),
+                op.energy_hourglass.max());
+    EXPECT_LT(r.max_energy_error, 0.01);
+    EXPECT_EQ(r.energy_hourglass.max(), 0.0);
+    EXPECT_GT(r.energy_internal.max(), 0.5 * 0.5 * 0.5);  // most of the 0.25 J went into the block
+    EXPECT_NEAR(r.contact_force.max() / op.contact_force.max(), 1.0, 0.05);
+}
+
+// As test_determinism.cpp: above the parallel threshold, 1 and 2 threads give the same bits.
+TEST(SelectiveReduced, OneAndTwoThreadsAreBitIdentical) {
+    HeadImpactSpec spec;
+    spec.padding.length = 0.2;
+    spec.padding.width = 0.2;
+    spec.padding.element_size = 0.01;
+    spec.padding.layers[0].thickness = 0.06;  // 2400 elements, of the seed's J2 foam
+    spec.headform.impact_point = {0.013, -0.021};
+    spec.headform.velocity = {1.0, 0.5, -11.0};
+    spec.solver.friction = 0.3;
+    spec.solver.element = selective;
+    const Model model = build_head_impact_model(spec);
+    auto run = [&](int threads) {
+        omp_set_num_threads(threads);
+        Solver solver(model);
+        for (int c = 0; c < 150; ++c) solver.step(c % 10 == 0);
+        return solver;
+    };
+    const Solver one = run(1), two = run(2);
+    omp_set_num_threads(omp_get_num_procs());
+    EXPECT_EQ(one.nodes().x, two.nodes().x);
+    EXPECT_EQ(one.nodes().vz, two.nodes().vz);
+    EXPECT_EQ(one.points().szz, two.points().szz);
+    EXPECT_EQ(one.points().plastic_strain, two.points().plastic_strain);
+    EXPECT_EQ(one.elements().szz, two.elements().szz);
+    EXPECT_EQ(one.energies().internal, two.energies().internal);
+    EXPECT_EQ(one.impactor().x[2], two.impactor().x[2]);
+    EXPECT_GT(one.energies().internal, 0.0);
+}
+
 }  // namespace
 }  // namespace crushpad::fe

@@ -347,8 +347,10 @@ std::string report_markdown(const StudyFile& study, const HeadImpactInputs& inpu
           "%). An ideal padding holds a constant force from the first millimetre; a padding that builds up its "
           "force elastically, or whose force rises as it crushes, needs a different depth for the same HIC, and "
           "a head that rebounds has dv above the impact speed.\n\n";
-    md += "Numerical health: energy balance error at most " + fmt("%.2f", 100.0 * r.max_energy_error) +
-          "%, hourglass energy " + fmt("%.2f", 100.0 * r.hourglass_share) + "% of the internal energy at the end" +
+    md += "Numerical health: energy balance error at most " + fmt("%.2f", 100.0 * r.max_energy_error) + "%, " +
+          (s.solver.element == fe::ElementFormulation::SelectiveReduced
+               ? std::string("selective-reduced hexahedra (fully integrated: no hourglass modes, solver.hourglass_* ignored)")
+               : "hourglass energy " + fmt("%.2f", 100.0 * r.hourglass_share) + "% of the internal energy at the end") +
           (s.solver.mass_scaling_time_step > 0.0
                ? "; mass scaling to " + fmt("%.3g", s.solver.mass_scaling_time_step * 1e6) + " us added " +
                      fmt("%.3g", r.added_mass * 1e3) + " g (" + fmt("%.2f", 100.0 * r.added_mass / s.headform.mass) +
@@ -531,6 +533,11 @@ Schema head_impact_schema() {
         .at_least(0.0)
         .at_most(1.0);
     s.number("solver.time_step_safety", "fraction of the stable time step taken, (0, 1]").default_value(0.9).above(0.0).at_most(1.0);
+    s.string("solver.element",
+             "hexahedron: one_point (Flanagan-Belytschko hourglass control) or selective_reduced (2 x 2 x 2 points, "
+             "mean-dilatation volumetric part: no hourglass modes, the hourglass keys are ignored, about 3.5 x the cost)")
+        .default_text("one_point")
+        .one_of({"one_point", "selective_reduced"});
     s.string("solver.hourglass_form", "Flanagan-Belytschko hourglass control: stiffness or viscous")
         .default_text("stiffness")
         .one_of({"stiffness", "viscous"});
@@ -617,6 +624,7 @@ HeadImpactInputs head_impact_inputs(const Values& v) {
     sv.end_time = v.number("solver.end_time");
     sv.stop_after_separation = v.number("solver.stop_after_separation");
     sv.time_step_safety = v.number("solver.time_step_safety");
+    sv.element = fe::element_formulation_from_string(v.string("solver.element"));
     sv.hourglass_form = fe::hourglass_form_from_string(v.string("solver.hourglass_form"));
     sv.hourglass_coefficient = v.number("solver.hourglass_coefficient");
     sv.bulk_viscosity_linear = v.number("solver.bulk_viscosity_linear");

@@ -111,6 +111,7 @@ TEST(HeadImpactKind, BadUnitsTypesAndChoicesAreRefused) {
     expect_refused("[headform]\nkind = \"bowling_ball\"\n", {"bad.toml:5:", "headform.kind", "rigid_sphere"});
     expect_refused("[headform]\nvelocty = \"36 ft/s\"\n", {"bad.toml:5:", "velocity"});
     expect_refused("[solver]\nhourglass_form = \"none\"\n", {"bad.toml:5:", "solver.hourglass_form", "stiffness"});
+    expect_refused("[solver]\nelement = \"fully_integrated\"\n", {"bad.toml:5:", "solver.element", "selective_reduced"});
     expect_refused("[padding]\nedges = \"clamped\"\n", {"bad.toml:5:", "padding.edges", "fixed"});
 }
 
@@ -146,6 +147,9 @@ TEST(HeadImpactKind, InputsAreConvertedToTheSolverSpecInSI) {
     EXPECT_DOUBLE_EQ(in.spec.padding.layers[0].material.yield_stress, 15e3);
     EXPECT_DOUBLE_EQ(in.spec.padding.layers[0].material.youngs_modulus, 0.5e6);  // from the preset
     EXPECT_DOUBLE_EQ(in.hic_limit, 1000.0);
+    EXPECT_EQ(in.spec.solver.element, fe::ElementFormulation::OnePoint);  // the default
+    const StudyFile sr = load_study_text(header + "[solver]\nelement = \"selective_reduced\"\n", "sr.toml");
+    EXPECT_EQ(head_impact_inputs(sr.values).spec.solver.element, fe::ElementFormulation::SelectiveReduced);
 }
 
 TEST(HeadImpactKind, ASmallRunWritesItsResults) {

@@ -468,6 +468,11 @@ void Solver::check_elements(double dt_next) const {
             throw Error("NaN in the nodes of element " + std::to_string(e) + at +
                         ": the run went unstable; lower solver.time_step_safety, raise the "
                         "hourglass coefficient or check the material parameters");
+        if (controls_.element == ElementFormulation::SelectiveReduced)
+            throw Error(where(el, nodes_, e) + " inverted at an integration point (negative "
+                        "Jacobian)" + at + ": the padding is distorted further than the "
+                        "fully integrated element can follow; use a finer mesh, a crushable foam "
+                        "with a densification branch, or the one-point element (solver.element)");
         throw Error(where(el, nodes_, e) + " inverted (negative Jacobian)" + at +
                     ": the padding is crushed further than the mesh can follow; use a crushable "
                     "foam with a densification branch, a thicker padding, a finer mesh, or a "

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/error.hpp"
 #include "fe_head/head_impact.hpp"
 #include "fe_head/solver.hpp"
 #include "fe_test_util.hpp"
@@ -414,6 +415,29 @@ TEST(SelectiveReduced, OneAndTwoThreadsAreBitIdentical) {
     EXPECT_EQ(one.energies().internal, two.energies().internal);
     EXPECT_EQ(one.impactor().x[2], two.impactor().x[2]);
     EXPECT_GT(one.energies().internal, 0.0);
+}
+
+// A corner driven straight down inverts the element at the integration point nearest it first:
+// det J there is (l/2)^2 times half the local height 0.622 z6 + 0.378 l (bilinear weights at
+// (1/sqrt3, 1/sqrt3)), zero at z6 = -0.6077 l, while the centre's is zero only at z6 = -3 l.
+// The error says so and names the one-point element as the way out.
+TEST(SelectiveReduced, AnInvertedIntegrationPointStopsTheRunWithAFix) {
+    Model model = test::block_model(0.01, 0.01, 0.01, 1, 1, 1, test::elastic(1e6, 0.3, 1000.0));
+    model.controls.element = selective;
+    model.fixed.assign(8, fix_all);
+    model.vz0.assign(8, 0.0);
+    model.vz0[6] = -0.1;  // the (+, +, +) corner, driven down 0.3% of l per step
+    Solver solver(model);
+    try {
+        for (int c = 0; c < 100000; ++c) solver.step();
+        ADD_FAILURE() << "the element never inverted";
+    } catch (const Error& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("element 0"), std::string::npos) << what;
+        EXPECT_NE(what.find("integration point"), std::string::npos) << what;
+        EXPECT_NE(what.find("solver.element"), std::string::npos) << what;
+        EXPECT_NEAR(solver.nodes().z[6], -0.6077 * 0.01, 0.01 * 0.01);
+    }
 }
 
 }  // namespace

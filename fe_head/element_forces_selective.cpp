@@ -50,11 +50,14 @@ PointState selective_reduced_points(std::size_t elements) {
 
 void selective_reduced_element_forces(const SolverControls& controls,
                                       const MaterialModel* materials, const NodeState& nd,
-                                      double dt_strain, ElementState& el, PointState& pt) {
+                                      double dt_strain, ElementState& el, PointState& pt,
+                                      const ScaleElementMass& scale_mass) {
     constexpr int np = hex8_sr::points;
     const auto ne = static_cast<std::ptrdiff_t>(el.material.size());
     const double c0 = controls.bulk_viscosity_quadratic;
     const double c1 = controls.bulk_viscosity_linear;
+    const double dt_scaled = controls.mass_scaling_time_step;
+    const double safety = controls.time_step_safety;
 
 #pragma omp parallel for schedule(static) if (ne > parallel_threshold)
     for (std::ptrdiff_t ei = 0; ei < ne; ++ei) {
@@ -136,6 +139,9 @@ void selective_reduced_element_forces(const SolverControls& controls,
             qv = rho * lch * qs * (-trd);
         }
         el.time_step[e] = lch / (qs + std::sqrt(qs * qs + c * c));
+        if (dt_scaled > 0.0 && safety * el.time_step[e] < dt_scaled)
+            scale_mass(e, rho, modulus, lch, trd < 0.0 ? c1 : 0.0,
+                       trd < 0.0 ? c0 * lch * (-trd) : 0.0);
         el.internal_energy[e] += power - vol * qv * trd * dt_strain;
         el.plastic_work[e] += work_plastic;
 

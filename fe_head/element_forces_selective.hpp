@@ -3,6 +3,7 @@
 // the same outputs as the one-point loop in solver.cpp (corner forces, stable step, internal and
 // plastic energy, inverted flag, element stress), from 8 integration points per element.
 #include <cstddef>
+#include <functional>
 
 #include "fe_head/material_model.hpp"
 #include "fe_head/model.hpp"
@@ -17,6 +18,14 @@ double selective_reduced_volume(const double x[8], const double y[8], const doub
 /// Zeroed point state for `elements` elements.
 PointState selective_reduced_points(std::size_t elements);
 
+/// Mass scaling hook, called for element e alone (from the parallel loop) when
+/// controls.mass_scaling_time_step > 0 and the element's step times the safety factor falls
+/// below it: adds the element's mass and rewrites its time_step (the Solver's
+/// scale_element_mass). Arguments: e, physical density, wave modulus, characteristic length, and
+/// the linear (c1) and quadratic (C0 l |tr d|) bulk-viscosity terms, 0 unless compressing.
+using ScaleElementMass =
+    std::function<void(std::size_t e, double rho, double modulus, double lch, double c1, double q2)>;
+
 /// Stress update to t^n (strain increment over dt_strain with the velocities v^(n-1/2) on the
 /// geometry x^n) at every integration point, then each element's corner forces f^n, stable step,
 /// volume, energies and mean stress. Each element writes only its own entries: bit-identical at
@@ -24,6 +33,6 @@ PointState selective_reduced_points(std::size_t elements);
 void selective_reduced_element_forces(const SolverControls& controls,
                                       const MaterialModel* materials, const NodeState& nodes,
                                       double dt_strain, ElementState& elements,
-                                      PointState& points);
+                                      PointState& points, const ScaleElementMass& scale_mass);
 
 }  // namespace crushpad::fe

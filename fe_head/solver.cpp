@@ -181,8 +181,11 @@ Solver::Solver(const Model& model) : controls_(model.controls), contact_(model.c
 // v^(n-1/2) on the geometry x^n), corner forces f^n and each element's stable step.
 void Solver::compute_element_forces(double dt_strain) {
     if (controls_.element == ElementFormulation::SelectiveReduced) {
-        selective_reduced_element_forces(controls_, materials_.data(), nodes_, dt_strain,
-                                         elements_, points_);
+        selective_reduced_element_forces(
+            controls_, materials_.data(), nodes_, dt_strain, elements_, points_,
+            [this](std::size_t e, double rho, double modulus, double lch, double c1, double q2) {
+                scale_element_mass(e, rho, modulus, lch, c1, q2, controls_.time_step_safety);
+            });
         return;
     }
     ElementState& el = elements_;

@@ -8,6 +8,7 @@
 #include <omp.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -438,6 +439,37 @@ TEST(SelectiveReduced, AnInvertedIntegrationPointStopsTheRunWithAFix) {
         EXPECT_NE(what.find("solver.element"), std::string::npos) << what;
         EXPECT_NEAR(solver.nodes().z[6], -0.6077 * 0.01, 0.01 * 0.01);
     }
+}
+
+// Selective mass scaling works through the selective-reduced loop as through the one-point one
+// (test_mass_scaling.cpp): crushed elements hold the target step, the energy stays balanced.
+TEST(SelectiveReduced, MassScalingHoldsTheStep) {
+    HeadImpactSpec spec;
+    spec.padding.length = 0.12;
+    spec.padding.width = 0.12;
+    spec.padding.element_size = 0.01;
+    spec.padding.quarter_symmetry = true;
+    spec.padding.layers = {PaddingLayer{0.05, 6, material_preset("seed_rigid_foam")}};
+    spec.headform.radius = 0.05;
+    spec.headform.mass = 2.0;
+    spec.headform.velocity = {0.0, 0.0, -3.0};
+    spec.solver.end_time = 0.006;
+    spec.solver.element = selective;
+    const HeadImpactResult r0 = run_head_impact(spec);
+    double dt_min = r0.time_step.y[1];
+    for (std::size_t k = 1; k < r0.time_step.size(); ++k) dt_min = std::min(dt_min, r0.time_step.y[k]);
+    spec.solver.mass_scaling_time_step = 0.7 * r0.time_step.y[1];
+    const HeadImpactResult r1 = run_head_impact(spec);
+    double dt_min1 = r1.time_step.y[1];
+    for (std::size_t k = 1; k < r1.time_step.size(); ++k) dt_min1 = std::min(dt_min1, r1.time_step.y[k]);
+    std::printf("selective-reduced with mass scaling: min step %.3g s unscaled (%zu cycles), %.3g s "
+                "scaled (%zu cycles), added %.3g g, energy error %.3f%%, peak %.2f g vs %.2f g\n",
+                dt_min, r0.cycles, dt_min1, r1.cycles, 1e3 * r1.added_mass, 100 * r1.max_energy_error,
+                r1.peak_g, r0.peak_g);
+    ASSERT_LT(dt_min, 0.6 * spec.solver.mass_scaling_time_step);  // the case needs scaling
+    EXPECT_GT(dt_min1, 0.9 * spec.solver.mass_scaling_time_step);
+    EXPECT_GT(r1.added_mass, 0.0);
+    EXPECT_LT(r1.max_energy_error, 0.01);
 }
 
 }  // namespace

@@ -78,7 +78,7 @@ struct SolverSpec {
     /// [mass_scaling_time_step]
     double mass_scaling_time_step = 0.0;
     /// ["one_point"/"selective_reduced"] [element]; selective_reduced ignores the hourglass
-    /// settings (it has no hourglass modes) and costs about 3.5 times as much per element.
+    /// settings (it has no hourglass modes) and costs about 3 times as much per element.
     ElementFormulation element = ElementFormulation::OnePoint;
 };
 

@@ -23,7 +23,7 @@ enum class ElementFormulation {
     OnePoint,          ///< one-point hex8 with Flanagan-Belytschko hourglass control, the default
     /// Fully integrated hex8 (2 x 2 x 2 Gauss points) with a mean-dilatation (B-bar) volumetric
     /// part: no hourglass modes, so no hourglass control (the hourglass settings are ignored);
-    /// about 3.5 times the cost per element. For checking hourglass effects (hex8_selective.hpp).
+    /// about 3 times the cost per element. For checking hourglass effects (hex8_selective.hpp).
     SelectiveReduced,
 };
 

@@ -535,7 +535,7 @@ Schema head_impact_schema() {
     s.number("solver.time_step_safety", "fraction of the stable time step taken, (0, 1]").default_value(0.9).above(0.0).at_most(1.0);
     s.string("solver.element",
              "hexahedron: one_point (Flanagan-Belytschko hourglass control) or selective_reduced (2 x 2 x 2 points, "
-             "mean-dilatation volumetric part: no hourglass modes, the hourglass keys are ignored, about 3.5 x the cost)")
+             "mean-dilatation volumetric part: no hourglass modes, the hourglass keys are ignored, about 3 x the cost)")
         .default_text("one_point")
         .one_of({"one_point", "selective_reduced"});
     s.string("solver.hourglass_form", "Flanagan-Belytschko hourglass control: stiffness or viscous")

@@ -9,11 +9,11 @@
 // (perfectly plastic J2 foam, or the ideal padding's flat crush stress) has no shear stiffness
 // left, a contact node pushes its corner through, and only the one-point element's hourglass
 // springs hold such an element together. Up to then, same mesh, same time:
-//   ideal padding to 3.9 ms:  peak 108.8 g one-point / 90.3 g selective-reduced, peak contact
-//     force 5974 / 5093 N, crush 39.4 / 38.8 mm; one-point hourglass energy 15.9 J = 18% of its
-//     internal energy (the selective-reduced element absorbs the same 87 J internally without it).
-//   rigid foam to 3.6 ms:  peak 10.4 / 8.8 g, force 624 / 497 N, crush 39.2 / 38.2 mm; one-point
-//     hourglass energy 9.1% of internal.
+//   ideal padding to 3.9 ms:  peak 108.8 g one-point / 90.3 g selective-reduced, crush 39.4 /
+//     38.8 mm; one-point hourglass energy 15.9 J = 18% of its internal energy (the
+//     selective-reduced element absorbs the same 87 J internally, without it).
+//   rigid foam to 3.6 ms:  peak 10.4 / 8.8 g, crush 39.2 / 38.2 mm; one-point hourglass energy
+//     9.1% of internal.
 // So on these meshes the hourglass control stiffens the one-point response by 15-20% in peak
 // acceleration while it lasts; the full one-point runs (ideal: 116.6 g, HIC 918, 31% hourglass;
 // rigid foam: bottoms out, 14% hourglass) carry that error. A larger hourglass coefficient would

@@ -10,7 +10,9 @@
 #include "core/cfc_filter.hpp"
 #include "core/error.hpp"
 #include "core/units.hpp"
+#include "fe_head/hex8.hpp"
 #include "fe_head/solver.hpp"
+#include "fe_head/sphere_mesh.hpp"
 
 namespace crushpad::fe {
 
@@ -39,15 +41,6 @@ double thickness_of(const PaddingSpec& p) {
     return t;
 }
 
-// Depth of the head's lowest point below the undeformed face (crush >= 0).
-double crush_of(const HeadImpactSpec& spec, double thickness, double centre_z) {
-    const auto& h = spec.headform;
-    double bottom = centre_z;
-    if (h.kind == HeadformKind::RigidSphere) bottom -= h.radius;
-    if (h.kind == HeadformKind::RigidEllipsoid) bottom -= h.semi_axes[2];
-    return std::max(0.0, thickness - bottom);
-}
-
 std::string num(double v, int precision = 3) {
     std::ostringstream out;
     out.precision(precision);
@@ -58,6 +51,7 @@ std::string num(double v, int precision = 3) {
 struct Sample {
     double t = 0.0;
     double x[3] = {0, 0, 0}, v[3] = {0, 0, 0}, f[3] = {0, 0, 0};
+    double bottom = 0.0;  // z of the head's lowest point
 };
 
 Sample interpolate(const Sample& a, const Sample& b, double t) {
@@ -69,7 +63,96 @@ Sample interpolate(const Sample& a, const Sample& b, double t) {
         s.v[d] = a.v[d] + w * (b.v[d] - a.v[d]);
         s.f[d] = a.f[d] + w * (b.f[d] - a.f[d]);
     }
+    s.bottom = a.bottom + w * (b.bottom - a.bottom);
     return s;
+}
+
+// The rigid headform resting on the face at the impact point.
+RigidImpactor rigid_impactor(const HeadformSpec& h, bool quarter, double thickness) {
+    RigidImpactor imp;
+    imp.mass = quarter ? 0.25 * h.mass : h.mass;
+    imp.velocity = h.velocity;
+    switch (h.kind) {
+        case HeadformKind::RigidSphere:
+            imp.shape = ImpactorShape::Sphere;
+            imp.semi_axes = {h.radius, h.radius, h.radius};
+            break;
+        case HeadformKind::RigidEllipsoid:
+            imp.shape = ImpactorShape::Ellipsoid;
+            imp.semi_axes = h.semi_axes;
+            break;
+        case HeadformKind::FlatPlate: imp.shape = ImpactorShape::FlatPlate; break;
+        case HeadformKind::DeformableSphere: break;  // not rigid: add_deformable_head
+    }
+    const double lift = h.kind == HeadformKind::FlatPlate ? 0.0 : imp.semi_axes[2];
+    imp.position = {h.impact_point[0], h.impact_point[1], thickness + lift};
+    if (quarter) imp.fixed = fix_x | fix_y;
+    return imp;
+}
+
+// The deformable head: a meshed ball resting on the face at the impact point, appended to the
+// padding's mesh, its density set so that it weighs the (modelled part of the) head mass, in
+// two-pass node-to-surface contact with the impact face and in contact with the backing plane.
+void add_deformable_head(const HeadImpactSpec& spec, double thickness, Model& model) {
+    const HeadformSpec& h = spec.headform;
+    const bool quarter = spec.padding.quarter_symmetry;
+    SphereMesh ball = sphere_mesh(h.radius, h.elements_radius, quarter);
+    Mesh& mesh = model.mesh;
+    const auto node0 = static_cast<std::int32_t>(mesh.num_nodes());
+    const auto elem0 = static_cast<std::int32_t>(mesh.num_elements());
+    const auto material = static_cast<std::int32_t>(model.materials.size());
+    const double centre[3] = {h.impact_point[0], h.impact_point[1], thickness + h.radius};
+    const std::size_t nn = ball.mesh.num_nodes();
+    model.vx0.assign(mesh.num_nodes(), 0.0);
+    model.vy0.assign(mesh.num_nodes(), 0.0);
+    model.vz0.assign(mesh.num_nodes(), 0.0);
+    for (std::size_t i = 0; i < nn; ++i) {
+        mesh.x.push_back(centre[0] + ball.mesh.x[i]);
+        mesh.y.push_back(centre[1] + ball.mesh.y[i]);
+        mesh.z.push_back(centre[2] + ball.mesh.z[i]);
+        std::uint8_t f = 0;
+        if (quarter && ball.mesh.x[i] == 0.0) f |= fix_x;  // exactly 0: sphere_mesh.hpp
+        if (quarter && ball.mesh.y[i] == 0.0) f |= fix_y;
+        model.fixed.push_back(f);
+        model.vx0.push_back(h.velocity[0]);
+        model.vy0.push_back(h.velocity[1]);
+        model.vz0.push_back(h.velocity[2]);
+    }
+    double volume = 0.0;  // as the solver lumps the mass: 8 det J at the centre of each element
+    for (std::size_t e = 0; e < ball.mesh.num_elements(); ++e) {
+        double x[8], y[8], z[8], b[3][8], v;
+        for (int k = 0; k < 8; ++k) {
+            const auto n = static_cast<std::size_t>(ball.mesh.connectivity[8 * e + static_cast<std::size_t>(k)]);
+            x[k] = ball.mesh.x[n];
+            y[k] = ball.mesh.y[n];
+            z[k] = ball.mesh.z[n];
+        }
+        hex8::centre_gradient(x, y, z, b, v);
+        volume += v;
+        mesh.element_material.push_back(material);
+    }
+    for (auto n : ball.mesh.connectivity) mesh.connectivity.push_back(node0 + n);
+    Material head = h.material;
+    head.density = (quarter ? 0.25 * h.mass : h.mass) / volume;
+    model.materials.push_back(head);
+
+    std::vector<Face> surface;
+    for (const auto& f : ball.surface_faces) surface.push_back({node0 + f[0], node0 + f[1], node0 + f[2], node0 + f[3]});
+    // One pass, the padding's nodes against the head's faces: the padding is the finer and softer
+    // surface (10-12 mm elements against head faces of pi R / (2 n), 20 mm for the defaults), the
+    // head the convex master, as the rigid headform's contact is. The second pass (head nodes
+    // against the crater the head leaves in the padding) was tried: across the crater's concave
+    // edges the closest face switches with a jump in the gap, and on a crushable foam it made
+    // 5% of the impact energy (tests/fe_head/test_deformable_head.cpp keeps the one-pass figure).
+    model.surface_contacts.push_back({model.contact_faces, surface, false});
+    if (spec.padding.rigid_backing) model.backing_faces = surface;
+    DeformableHead body;
+    body.first_node = node0;
+    body.end_node = static_cast<std::int32_t>(mesh.num_nodes());
+    body.first_element = elem0;
+    body.end_element = static_cast<std::int32_t>(mesh.num_elements());
+    body.symmetric = quarter ? fix_x | fix_y : 0;
+    model.deformable_head = body;
 }
 
 }  // namespace
@@ -127,25 +210,12 @@ Model build_head_impact_model(const HeadImpactSpec& spec) {
         }
 
     const double thickness = zs.back();
-    RigidImpactor imp;
-    imp.mass = quarter ? 0.25 * h.mass : h.mass;
-    imp.velocity = h.velocity;
-    switch (h.kind) {
-        case HeadformKind::RigidSphere:
-            imp.shape = ImpactorShape::Sphere;
-            imp.semi_axes = {h.radius, h.radius, h.radius};
-            break;
-        case HeadformKind::RigidEllipsoid:
-            imp.shape = ImpactorShape::Ellipsoid;
-            imp.semi_axes = h.semi_axes;
-            break;
-        case HeadformKind::FlatPlate: imp.shape = ImpactorShape::FlatPlate; break;
-    }
-    const double lift = h.kind == HeadformKind::FlatPlate ? 0.0 : imp.semi_axes[2];
-    imp.position = {h.impact_point[0], h.impact_point[1], thickness + lift};
-    if (quarter) imp.fixed = fix_x | fix_y;
-    model.impactor = imp;
     if (p.rigid_backing) model.backing_z = 0.0;
+    if (h.kind == HeadformKind::DeformableSphere) {
+        add_deformable_head(spec, thickness, model);
+    } else {
+        model.impactor = rigid_impactor(h, quarter, thickness);
+    }
 
     const SolverSpec& s = spec.solver;
     model.controls.end_time = s.end_time;
@@ -192,12 +262,19 @@ HeadImpactResult run_head_impact(const HeadImpactSpec& spec) {
 
     std::vector<Sample> samples;       // at k dt_out
     std::vector<double> half_v[3];     // head velocity at (k + 1/2) dt_out
-    std::vector<double> e_kin, e_int, e_hg, e_con, e_pl, e_ms, steps;
-    Sample prev;
-    for (int d = 0; d < 3; ++d) {
-        prev.x[d] = model.impactor->position[static_cast<std::size_t>(d)];
-        prev.v[d] = model.impactor->velocity[static_cast<std::size_t>(d)];
-    }
+    std::vector<double> e_kin, e_int, e_hg, e_con, e_pl, e_ms, e_head, steps;
+    auto sample_of = [&](const ImpactorSample& is) {
+        Sample out;
+        out.t = is.time;
+        for (int d = 0; d < 3; ++d) {
+            out.x[d] = is.position[d];
+            out.v[d] = is.velocity[d];
+            out.f[d] = is.force[d] * sym;
+        }
+        out.bottom = is.bottom;
+        return out;
+    };
+    Sample prev = sample_of(solver.impactor_sample());  // the initial state
     const Sample start = prev;
     double next_sample = 0.0, next_half = 0.5 * dt_out;
     bool touched = false;
@@ -208,16 +285,9 @@ HeadImpactResult run_head_impact(const HeadImpactSpec& spec) {
         const double tn = solver.time();
         const bool out = tn >= next_sample;
         solver.step(out);
-        const ImpactorSample& is = solver.impactor_sample();
-        Sample cur;
-        cur.t = is.time;
-        for (int d = 0; d < 3; ++d) {
-            cur.x[d] = is.position[d];
-            cur.v[d] = is.velocity[d];
-            // A component the symmetry planes hold cancels between the quarters of the full model.
-            const bool held = (model.impactor->fixed >> d) & 1u;
-            cur.f[d] = held ? 0.0 : is.force[d] * sym;
-        }
+        // The solver reports 0 for a component the symmetry planes hold: it cancels between the
+        // quarters of the full model (ImpactorSample).
+        const Sample cur = sample_of(solver.impactor_sample());
         while (next_sample <= cur.t && next_sample <= end_time) {
             samples.push_back(interpolate(prev, cur, next_sample));
             const Energies& e = solver.energies();
@@ -227,6 +297,7 @@ HeadImpactResult run_head_impact(const HeadImpactSpec& spec) {
             e_con.push_back(sym * e.contact);
             e_pl.push_back(sym * e.plastic_work);
             e_ms.push_back(sym * e.mass_scaling);
+            e_head.push_back(sym * e.head_internal);
             steps.push_back(solver.time_step());
             next_sample = static_cast<double>(samples.size()) * dt_out;
         }
@@ -286,13 +357,14 @@ HeadImpactResult run_head_impact(const HeadImpactSpec& spec) {
         const auto& f = samples[k].f;
         return std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
     });
-    r.crush = series("crush", "m", [&](std::size_t k) { return crush_of(spec, thickness, samples[k].x[2]); });
+    r.crush = series("crush", "m", [&](std::size_t k) { return std::max(0.0, thickness - samples[k].bottom); });
     r.energy_kinetic = series("energy_kinetic", "J", [&](std::size_t k) { return e_kin[k]; });
     r.energy_internal = series("energy_internal", "J", [&](std::size_t k) { return e_int[k]; });
     r.energy_hourglass = series("energy_hourglass", "J", [&](std::size_t k) { return e_hg[k]; });
     r.energy_contact = series("energy_contact", "J", [&](std::size_t k) { return e_con[k]; });
     r.energy_plastic = series("energy_plastic", "J", [&](std::size_t k) { return e_pl[k]; });
     r.energy_mass_scaling = series("energy_mass_scaling", "J", [&](std::size_t k) { return e_ms[k]; });
+    r.energy_head_internal = series("energy_head_internal", "J", [&](std::size_t k) { return e_head[k]; });
     const double e0 = e_kin[0];
     r.energy_error = series("energy_error", "1", [&](std::size_t k) {
         return std::abs(e_kin[k] + e_int[k] + e_hg[k] + e_con[k] + e_ms[k] - e0) / e0;
@@ -318,6 +390,7 @@ HeadImpactResult run_head_impact(const HeadImpactSpec& spec) {
     r.end_time = solver.time();
     r.elements = model.mesh.num_elements();
     r.nodes = model.mesh.num_nodes();
+    if (model.deformable_head) r.head_density = model.materials.back().density;
     r.force_crush.crush = r.crush.y;
     r.force_crush.force = r.contact_force.y;
 
@@ -354,8 +427,8 @@ std::vector<const core::TimeSeries*> HeadImpactResult::histories() const {
     return {&head_dx,        &head_dy,         &head_dz,          &head_vx,       &head_vy,
             &head_vz,        &head_v,          &head_ax,          &head_ay,       &head_az,
             &head_a,         &head_a_unfiltered, &contact_force,  &crush,         &energy_kinetic,
-            &energy_internal, &energy_hourglass, &energy_contact, &energy_plastic, &energy_mass_scaling, &energy_error,
-            &time_step};
+            &energy_internal, &energy_hourglass, &energy_contact, &energy_plastic, &energy_mass_scaling,
+            &energy_head_internal, &energy_error, &time_step};
 }
 
 }  // namespace crushpad::fe

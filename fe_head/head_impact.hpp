@@ -45,6 +45,9 @@ enum class HeadformKind {
     RigidSphere,     ///< ["rigid_sphere"]
     RigidEllipsoid,  ///< axis-aligned ["rigid_ellipsoid"]
     FlatPlate,       ///< a rigid flat impactor wider than the block ["flat_plate"]
+    /// A deformable ball of hexahedra (sphere_mesh.hpp) of `radius`, in node-to-surface contact
+    /// with the padding (both ways) and with the backing plane ["deformable_sphere"]
+    DeformableSphere,
 };
 
 struct HeadformSpec {
@@ -59,6 +62,12 @@ struct HeadformSpec {
     std::array<double, 3> semi_axes{0.0825, 0.0825, 0.0825};  ///< ellipsoid, m, each > 0 [semi_axes]
     std::array<double, 3> velocity{0.0, 0.0, -10.9728};  ///< m/s, vz < 0; default 36 ft/s down [velocity]
     std::array<double, 2> impact_point{0.0, 0.0};  ///< x, y on the impact face, m, inside it [impact_point]
+    /// deformable_sphere: elements from the centre to the surface, [2, 40] [elements_radius]
+    int elements_radius = 6;
+    /// deformable_sphere: the head's material [material]. Its density is replaced by the one that
+    /// makes the meshed ball weigh `mass` (reported as HeadImpactResult::head_density): the mass
+    /// sets the HIC, and the seed's 4.54 kg at 1150 kg/m^3 would need a 0.098 m radius.
+    Material material = material_preset("seed_head");
 };
 
 struct SolverSpec {
@@ -113,10 +122,13 @@ struct HeadImpactResult {
     core::TimeSeries head_ax, head_ay, head_az, head_a;
     core::TimeSeries head_a_unfiltered;          ///< resultant before the CFC filter, g
     core::TimeSeries contact_force;              ///< resultant on the head (from the padding and, bottomed out, the backing), N
-    core::TimeSeries crush;                      ///< head depth below the undeformed face, m (>= 0)
+    /// Depth of the head's lowest point (deformable: its lowest node) below the undeformed face,
+    /// m (>= 0)
+    core::TimeSeries crush;
     core::TimeSeries energy_kinetic, energy_internal, energy_hourglass, energy_contact,
         energy_plastic;                          ///< J
     core::TimeSeries energy_mass_scaling;        ///< kinetic energy given to added mass, J
+    core::TimeSeries energy_head_internal;       ///< deformable head's strain energy (part of internal), J
     core::TimeSeries energy_error;               ///< |E(t) - E(0)| / E(0), fraction
     core::TimeSeries time_step;                  ///< s
 
@@ -132,7 +144,8 @@ struct HeadImpactResult {
     std::size_t cycles = 0;
     double wall_time = 0.0;             ///< s
     double end_time = 0.0;              ///< simulated time reached, s
-    std::size_t elements = 0, nodes = 0;  ///< of the modelled part
+    std::size_t elements = 0, nodes = 0;  ///< of the modelled part (padding and head)
+    double head_density = 0.0;          ///< deformable head: its density from the mass, kg/m^3; else 0
     ForceCrushCurve force_crush;
     std::vector<std::string> warnings;  ///< bottoming out, hourglass > 10%, energy error > 5%, ...
 

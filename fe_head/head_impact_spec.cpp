@@ -34,8 +34,9 @@ HeadformKind headform_kind_from_string(const std::string& name) {
     if (name == "rigid_sphere") return HeadformKind::RigidSphere;
     if (name == "rigid_ellipsoid") return HeadformKind::RigidEllipsoid;
     if (name == "flat_plate") return HeadformKind::FlatPlate;
+    if (name == "deformable_sphere") return HeadformKind::DeformableSphere;
     throw Error("headform kind \"" + name +
-                "\" is not known: use rigid_sphere, rigid_ellipsoid or flat_plate");
+                "\" is not known: use rigid_sphere, rigid_ellipsoid, flat_plate or deformable_sphere");
 }
 
 HourglassForm hourglass_form_from_string(const std::string& name) {
@@ -96,8 +97,21 @@ void validate(const HeadImpactSpec& spec) {
 
     const HeadformSpec& h = spec.headform;
     require(h.mass > 0.0, "headform.mass", h.mass, "the head mass must be > 0 kg");
-    if (h.kind == HeadformKind::RigidSphere)
+    const bool deformable = h.kind == HeadformKind::DeformableSphere;
+    if (h.kind == HeadformKind::RigidSphere || deformable)
         require(h.radius > 0.0, "headform.radius", h.radius, "the radius must be > 0 m");
+    if (deformable) {
+        require(h.elements_radius >= 2 && h.elements_radius <= 40, "headform.elements_radius",
+                h.elements_radius,
+                "the deformable head needs 2 to 40 elements from its centre to its surface");
+        validate(h.material, "headform.material");
+        // 8 m^3 + 24 m^2 (n - m) elements, m = n / 2 (sphere_mesh.hpp).
+        const long n = h.elements_radius, m = n / 2;
+        if (nx * ny * nz + 8 * m * m * m + 24 * m * m * (n - m) > max_elements)
+            bad("headform.elements_radius", std::to_string(n),
+                "the padding and the head may have at most " + std::to_string(max_elements) +
+                    " elements together: use fewer head elements or a coarser padding");
+    }
     if (h.kind == HeadformKind::RigidEllipsoid)
         for (std::size_t i = 0; i < 3; ++i)
             require(h.semi_axes[i] > 0.0, indexed("headform.semi_axes", i), h.semi_axes[i],

@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+#include "fe_head/contact_search.hpp"
 #include "fe_head/impactor.hpp"
 #include "fe_head/material.hpp"
 #include "fe_head/mesh.hpp"
@@ -56,6 +57,25 @@ struct ContactControls {
 /// the prescribed value for a driven node).
 enum FixedDof : std::uint8_t { fix_x = 1, fix_y = 2, fix_z = 4, fix_all = 7 };
 
+/// Node-to-surface penalty contact between two deformable surfaces (faces as 4 node indices,
+/// outward normal by the right-hand rule, e.g. hex8::faces of their elements). Pass 1: the nodes
+/// of `a` against the faces of `b`; with two_pass also the nodes of `b` against the faces of `a`
+/// (symmetric: neither surface can push through the other where its nodes are sparser).
+struct SurfaceContact {
+    std::vector<Face> a, b;
+    bool two_pass = true;
+};
+
+/// A deformable body whose motion is reported as the head's (ImpactorSample): nodes
+/// [first_node, end_node) and elements [first_element, end_element) of the mesh.
+struct DeformableHead {
+    std::int32_t first_node = 0, end_node = 0;
+    std::int32_t first_element = 0, end_element = 0;
+    /// FixedDof bits of the axes on which the full body's mean motion is zero by symmetry (x, y
+    /// under quarter symmetry): those components of the sample are reported as 0.
+    std::uint8_t symmetric = 0;
+};
+
 struct Model {
     Mesh mesh;
     std::vector<Material> materials;           ///< indexed by mesh.element_material
@@ -66,8 +86,13 @@ struct Model {
     /// nodes and share each face's area.
     std::vector<std::array<std::int32_t, 4>> contact_faces;
     /// A rigid backing plane z = backing_z that the impactor itself hits once it has crushed
-    /// through the padding (penalty: the sum of the contact nodes' stiffness). NaN: none.
+    /// through the padding (penalty: the sum of the contact nodes' stiffness), and that the
+    /// nodes of backing_faces meet from above (penalty of each node from its own elements).
+    /// NaN: none.
     double backing_z = std::numeric_limits<double>::quiet_NaN();
+    std::vector<Face> backing_faces;              ///< e.g. a deformable head's surface
+    std::vector<SurfaceContact> surface_contacts;  ///< between deformable parts
+    std::optional<DeformableHead> deformable_head;
     SolverControls controls;
     ContactControls contact;
 };

@@ -174,7 +174,74 @@ Solver::Solver(const Model& model) : controls_(model.controls), contact_(model.c
             backing_z_ = model.backing_z;
             backing_stiffness_ = k_sum;
         }
+        sample_.bottom = impactor_shape_.shape == ImpactorShape::FlatPlate
+                             ? impactor_.x[2]
+                             : impactor_.x[2] - impactor_shape_.semi_axes[2];
+        for (int d = 0; d < 3; ++d) {
+            sample_.position[d] = impactor_.x[d];
+            sample_.velocity[d] = impactor_.v[d];
+        }
     }
+    setup_surface_contacts(model, modulus_over_volume);
+}
+
+// Node-to-surface passes and the backing plane, their stable step, and the deformable head.
+void Solver::setup_surface_contacts(const Model& model, const std::vector<double>& modulus_over_volume) {
+    NodeState& nd = nodes_;
+    const double scale = contact_.penalty_scale;
+    double inv_dt2 = 0.0;  // the passes' springs act on the same nodes together: 1/dt^2 add up
+    auto add_pass = [&](const std::vector<Face>& slaves, const std::vector<Face>& masters) {
+        if (slaves.empty() || masters.empty()) return;
+        surface_passes_.emplace_back(penalty_surface(nd, elements_.connectivity, slaves, modulus_over_volume),
+                                     penalty_surface(nd, elements_.connectivity, masters, modulus_over_volume),
+                                     scale, contact_.friction);
+        const double dt = surface_passes_.back().time_step(nd);
+        if (std::isfinite(dt)) inv_dt2 += 1.0 / (dt * dt);
+    };
+    for (const SurfaceContact& sc : model.surface_contacts) {
+        add_pass(sc.a, sc.b);
+        if (sc.two_pass) add_pass(sc.b, sc.a);
+    }
+    surface_time_step_ = inv_dt2 > 0.0 ? 1.0 / std::sqrt(inv_dt2) : std::numeric_limits<double>::infinity();
+    if (!std::isnan(model.backing_z) && !model.backing_faces.empty())
+        backing_plane_.emplace(penalty_surface(nd, elements_.connectivity, model.backing_faces, modulus_over_volume),
+                               model.backing_z, scale, nd);
+    for (const auto& pass : surface_passes_)
+        surface_force_nodes_.insert(surface_force_nodes_.end(), pass.touched_nodes().begin(), pass.touched_nodes().end());
+    if (backing_plane_)
+        surface_force_nodes_.insert(surface_force_nodes_.end(), backing_plane_->nodes().begin(), backing_plane_->nodes().end());
+    std::sort(surface_force_nodes_.begin(), surface_force_nodes_.end());
+    surface_force_nodes_.erase(std::unique(surface_force_nodes_.begin(), surface_force_nodes_.end()),
+                               surface_force_nodes_.end());
+
+    if (!model.deformable_head) return;
+    const DeformableHead& h = *model.deformable_head;
+    if (h.first_node < 0 || h.end_node > static_cast<std::int32_t>(nd.x.size()) || h.first_node >= h.end_node ||
+        h.first_element < 0 || h.end_element > static_cast<std::int32_t>(elements_.material.size()) ||
+        h.first_element > h.end_element)
+        throw Error("the deformable head's node range [" + std::to_string(h.first_node) + ", " +
+                    std::to_string(h.end_node) + ") or element range [" + std::to_string(h.first_element) + ", " +
+                    std::to_string(h.end_element) + ") is not inside the mesh");
+    head_ = h;
+    double p[3] = {0, 0, 0}, bottom = std::numeric_limits<double>::infinity();
+    for (auto i = static_cast<std::size_t>(h.first_node); i < static_cast<std::size_t>(h.end_node); ++i) {
+        const double m = nd.mass[i];
+        head_mass_ += m;
+        p[0] += m * nd.x[i];
+        p[1] += m * nd.y[i];
+        p[2] += m * nd.z[i];
+        head_v_prev_[0] += m * nd.vx[i];
+        head_v_prev_[1] += m * nd.vy[i];
+        head_v_prev_[2] += m * nd.vz[i];
+        bottom = std::min(bottom, nd.z[i]);
+    }
+    for (int d = 0; d < 3; ++d) {
+        const bool sym = (h.symmetric >> d) & 1u;
+        head_v_prev_[d] /= head_mass_;
+        sample_.position[d] = sym ? 0.0 : p[d] / head_mass_;
+        sample_.velocity[d] = sym ? 0.0 : head_v_prev_[d];
+    }
+    sample_.bottom = bottom;
 }
 
 // Stress update to t^n (strain increment over dt_strain = dt^(n-1/2) with the velocities
@@ -442,6 +509,27 @@ double Solver::added_mass() const {
     return sum;
 }
 
+// Zeroed before the rigid impactor's contact, which assigns its nodes' forces: the passes below
+// then add to whatever the impactor put there.
+void Solver::clear_surface_contact_forces() {
+    NodeState& nd = nodes_;
+    for (auto n : surface_force_nodes_) {
+        const auto i = static_cast<std::size_t>(n);
+        nd.fcx[i] = nd.fcy[i] = nd.fcz[i] = 0.0;
+    }
+}
+
+void Solver::compute_surface_contact_forces(bool compute_energies, double dt_strain) {
+    if (surface_force_nodes_.empty()) return;
+    double penalty = 0.0, friction = 0.0;
+    for (auto& pass : surface_passes_) {
+        penalty += pass.add_forces(nodes_, dt_strain);
+        friction += pass.friction_work();
+    }
+    if (backing_plane_) penalty += backing_plane_->add_forces(nodes_);
+    if (compute_energies) surface_energy_ = penalty + friction;
+}
+
 double Solver::stable_time_step() const {
     const auto& ts = elements_.time_step;
     const auto ne = static_cast<std::ptrdiff_t>(ts.size());
@@ -454,6 +542,9 @@ double Solver::stable_time_step() const {
         dt_min = 1.0 / std::sqrt(1.0 / (dt_min * dt_min) +
                                  1.0 / (contact_time_step_ * contact_time_step_));
     }
+    for (double dc : {surface_time_step_,
+                      backing_plane_ ? backing_plane_->time_step() : std::numeric_limits<double>::infinity()})
+        if (std::isfinite(dc)) dt_min = 1.0 / std::sqrt(1.0 / (dt_min * dt_min) + 1.0 / (dc * dc));
     return controls_.time_step_safety * dt_min;
 }
 
@@ -539,8 +630,48 @@ void Solver::update_impactor_velocity(double dt_mid) {
         sample_.position[d] = impactor_.x[d];
         sample_.velocity[d] = 0.5 * (v_old[d] + impactor_.v[d]);
         sample_.acceleration[d] = a;
-        sample_.force[d] = impactor_.force[d];
+        sample_.force[d] = held ? 0.0 : impactor_.force[d];
     }
+    sample_.bottom = impactor_shape_.shape == ImpactorShape::FlatPlate
+                         ? impactor_.x[2]
+                         : impactor_.x[2] - impactor_shape_.semi_axes[2];
+    sample_.time = time_;
+}
+
+// The deformable head's motion at t^n as a rigid body's: mass-weighted mean position, mean of the
+// half-step mean velocities, acceleration = total contact force / mass (the element forces of a
+// free body sum to zero, so this is also the mass-weighted mean of its nodes' accelerations).
+// A serial pass in node order over the head's nodes.
+void Solver::sample_deformable_head() {
+    if (!head_) return;
+    const NodeState& nd = nodes_;
+    double p[3] = {0, 0, 0}, v[3] = {0, 0, 0}, f[3] = {0, 0, 0};
+    double bottom = std::numeric_limits<double>::infinity(), mass = 0.0;
+    for (auto i = static_cast<std::size_t>(head_->first_node); i < static_cast<std::size_t>(head_->end_node); ++i) {
+        const double m = nd.mass[i];  // the current mass: mass scaling may add to it
+        mass += m;
+        p[0] += m * nd.x[i];
+        p[1] += m * nd.y[i];
+        p[2] += m * nd.z[i];
+        v[0] += m * nd.vx[i];
+        v[1] += m * nd.vy[i];
+        v[2] += m * nd.vz[i];
+        f[0] += nd.fcx[i];
+        f[1] += nd.fcy[i];
+        f[2] += nd.fcz[i];
+        bottom = std::min(bottom, nd.z[i]);
+    }
+    head_mass_ = mass;
+    for (int d = 0; d < 3; ++d) {
+        const bool sym = (head_->symmetric >> d) & 1u;
+        const double v_new = v[d] / head_mass_;
+        sample_.position[d] = sym ? 0.0 : p[d] / head_mass_;
+        sample_.velocity[d] = sym ? 0.0 : 0.5 * (head_v_prev_[d] + v_new);
+        sample_.acceleration[d] = sym ? 0.0 : f[d] / head_mass_;
+        sample_.force[d] = sym ? 0.0 : f[d];
+        head_v_prev_[d] = v_new;
+    }
+    sample_.bottom = bottom;
     sample_.time = time_;
 }
 
@@ -569,7 +700,10 @@ void Solver::sum_energies() {
         e.hourglass += el.hourglass_energy[i];
         e.plastic_work += el.plastic_work[i];
     }
-    e.contact = contact_energy_;
+    if (head_)
+        for (auto i = static_cast<std::size_t>(head_->first_element); i < static_cast<std::size_t>(head_->end_element); ++i)
+            e.head_internal += el.internal_energy[i];
+    e.contact = contact_energy_ + surface_energy_;
     for (double l : nodes_.scaling_loss) e.mass_scaling += l;
     energies_ = e;
 }
@@ -583,12 +717,15 @@ void Solver::step(bool compute_energies) {
     const double dt_strain = dt_;  // dt^(n-1/2): moved x^(n-1) to x^n (0 on the first cycle)
     compute_element_forces(dt_strain);
     if (controls_.mass_scaling_time_step > 0.0) apply_added_mass();
+    clear_surface_contact_forces();
     compute_contact_forces(compute_energies, dt_strain);
+    compute_surface_contact_forces(compute_energies, dt_strain);
     const double dt_next = stable_time_step();
     check_elements(dt_next);
     const double dt_mid = cycles_ == 0 ? 0.5 * dt_next : 0.5 * (dt_strain + dt_next);
     update_velocities(dt_mid, compute_energies);
     update_impactor_velocity(dt_mid);
+    sample_deformable_head();
     if (compute_energies) sum_energies();
     update_positions(dt_next);
     time_ += dt_next;

@@ -1,19 +1,23 @@
 #pragma once
 // Explicit central-difference time integration of a Model (updated Lagrangian, one-point hex8,
 // Flanagan-Belytschko hourglass control, Jaumann stress rate, bulk viscosity, penalty contact
-// against a rigid impactor; SolverControls::element selects the selective-reduced hex8 instead).
-// One cycle reads like the algorithm:
+// against a rigid impactor and node-to-surface contact between deformable parts;
+// SolverControls::element selects the selective-reduced hex8 instead). One cycle reads like the
+// algorithm:
 //   compute_element_forces    stress update to t^n, corner forces, element stable steps
 //   compute_contact_forces    impactor vs contact nodes at x^n
+//   compute_surface_contact_forces  node-to-surface passes and the backing plane at x^n
 //   stable_time_step          dt^(n+1/2) from elements and contact, times the safety factor
 //   update_velocities         gather corner forces per node, v^(n+1/2) = v^(n-1/2) + dt a^n
-//   update_impactor_velocity
+//   update_impactor_velocity  (or sample_deformable_head: its mass-weighted mean motion)
 //   update_positions          x^(n+1) = x^n + dt^(n+1/2) v^(n+1/2)
 // Element and node loops run under OpenMP; each element writes its own corner forces and each
 // node sums its corners in a fixed order, so results are bit-identical at any thread count.
 #include <cstddef>
+#include <optional>
 #include <vector>
 
+#include "fe_head/contact_nts.hpp"
 #include "fe_head/material_model.hpp"
 #include "fe_head/model.hpp"
 #include "fe_head/state.hpp"
@@ -22,22 +26,26 @@ namespace crushpad::fe {
 
 /// Energies of the model at t^n (J), each summed in a fixed order.
 struct Energies {
-    double kinetic = 0.0;       ///< padding nodes + impactor
+    double kinetic = 0.0;       ///< every node (padding, deformable head) + rigid impactor
     double internal = 0.0;      ///< stress work + bulk-viscosity work (includes plastic_work)
     double hourglass = 0.0;
     double contact = 0.0;       ///< penalty energy stored + friction work
     double plastic_work = 0.0;  ///< dissipated by plasticity / crushing (part of internal)
     double mass_scaling = 0.0;  ///< kinetic energy given to mass added by mass scaling
+    double head_internal = 0.0; ///< internal energy of the deformable head's elements (part of internal)
     double total() const { return kinetic + internal + hourglass + contact + mass_scaling; }
 };
 
-/// Snapshot of the impactor at the force evaluation t^n of the last cycle.
+/// Snapshot of the head at the force evaluation t^n of the last cycle (before the first cycle:
+/// its initial state): the rigid impactor, or the deformable head's mass-weighted mean (its
+/// components on the symmetric axes 0). Components held fixed have zero acceleration and force.
 struct ImpactorSample {
     double time = 0.0;
     double position[3] = {0, 0, 0};
     double velocity[3] = {0, 0, 0};      ///< mean of the half-step velocities around t^n
     double acceleration[3] = {0, 0, 0};  ///< contact force / mass
-    double force[3] = {0, 0, 0};         ///< contact force on the impactor
+    double force[3] = {0, 0, 0};         ///< total contact force on the head
+    double bottom = 0.0;                 ///< z of the head's lowest point (deformable: lowest node)
 };
 
 class Solver {
@@ -61,6 +69,10 @@ public:
     const Energies& energies() const { return energies_; }
     const ImpactorSample& impactor_sample() const { return sample_; }
     bool has_impactor() const { return has_impactor_; }
+    bool has_deformable_head() const { return head_.has_value(); }
+    double head_mass() const { return head_mass_; }  ///< deformable head (modelled part), kg
+    /// Node-to-surface passes (two per symmetric SurfaceContact, in Model order).
+    const std::vector<NodeToSurfaceContact>& surface_contacts() const { return surface_passes_; }
 
     const NodeState& nodes() const { return nodes_; }
     const ElementState& elements() const { return elements_; }
@@ -74,11 +86,15 @@ public:
     const std::vector<std::int32_t>& contact_nodes() const { return contact_nodes_; }
 
 private:
+    void setup_surface_contacts(const Model& model, const std::vector<double>& modulus_over_volume);
     void compute_element_forces(double dt_strain);
     void compute_contact_forces(bool compute_energies, double dt_strain);
     void scale_element_mass(std::size_t e, double rho, double modulus, double lch, double c1,
                             double q2, double safety);
     void apply_added_mass();
+    void clear_surface_contact_forces();
+    void compute_surface_contact_forces(bool compute_energies, double dt_strain);
+    void sample_deformable_head();
     double stable_time_step() const;
     void check_elements(double dt_next) const;
     void update_velocities(double dt_mid, bool compute_energies);
@@ -101,6 +117,14 @@ private:
     bool has_backing_ = false;
     double backing_stiffness_ = 0.0;  ///< impactor vs backing plane, N/m
     double contact_time_step_ = 0.0;  ///< 2 sqrt(m/k), smallest over contact nodes and impactor
+    std::vector<NodeToSurfaceContact> surface_passes_;
+    std::optional<PlaneContact> backing_plane_;  ///< deformable nodes vs the backing
+    std::vector<std::int32_t> surface_force_nodes_;  ///< nodes the two above can load, ascending
+    double surface_time_step_ = 0.0;  ///< of the node-to-surface springs (all passes together)
+    double surface_energy_ = 0.0;     ///< their penalty energy + friction work at t^n
+    std::optional<DeformableHead> head_;
+    double head_mass_ = 0.0;
+    double head_v_prev_[3] = {0, 0, 0};  ///< mass-weighted mean velocity at t^(n-1/2)
     double contact_energy_ = 0.0, friction_work_ = 0.0;
     double impactor_kinetic_ = 0.0;
     double time_ = 0.0, dt_ = 0.0;

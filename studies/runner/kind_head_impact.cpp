@@ -125,6 +125,13 @@ fe::Material material_of(const Values& t) {
     }
     // Array elements (headform.impact_point[0]) point at the array; the solver's velocity vector
     // is (tangential_velocity, 0, -velocity); a too-large mesh at the element size.
+    // headform.material.<field>: the override key if the study gives one, else the preset's line.
+    const std::string head_material = "headform.material.";
+    if (key.rfind(head_material, 0) == 0) {
+        const std::string field = key.substr(head_material.size());
+        if ((field == "E" || field == "nu") && v.has("headform." + field)) throw v.error("headform." + field, problem);
+        throw v.error("headform.material", field + " (from the preset): " + problem);
+    }
     std::string base = key.substr(0, key.find('['));
     if (base == "headform.velocity")
         base = key == "headform.velocity[0]" ? "headform.tangential_velocity" : "headform.velocity";
@@ -192,6 +199,8 @@ nlohmann::json scalars_json(const fe::HeadImpactResult& r, double theory_crush) 
             {"added_mass_kg", r.added_mass},
             {"cycles", r.cycles},
             {"elements", r.elements},
+            {"head_density_kg_m3", r.head_density},
+            {"head_peak_strain_energy_j", r.energy_head_internal.max()},
             {"nodes", r.nodes},
             {"simulated_time_s", r.end_time},
             {"wall_time_s", r.wall_time},
@@ -287,6 +296,21 @@ std::string row(const std::string& what, double value, const std::optional<doubl
     return s + "\n";
 }
 
+std::string headform_text(const fe::HeadformSpec& h, const fe::HeadImpactResult& r) {
+    switch (h.kind) {
+        case fe::HeadformKind::RigidSphere: return "rigid sphere, radius " + fmt("%.4f", h.radius) + " m";
+        case fe::HeadformKind::RigidEllipsoid: return "rigid ellipsoid";
+        case fe::HeadformKind::FlatPlate: return "rigid flat plate";
+        case fe::HeadformKind::DeformableSphere:
+            return "deformable hex sphere, radius " + fmt("%.4f", h.radius) + " m, " + std::to_string(h.elements_radius) +
+                   " elements from centre to surface, " + h.material.name + " (E " + fmt("%g", h.material.youngs_modulus) +
+                   " Pa, nu " + fmt("%g", h.material.poissons_ratio) + "; density " + fmt("%.0f", r.head_density) +
+                   " kg/m^3, set so that the mesh weighs the head mass), peak strain energy " +
+                   fmt("%.3g", r.energy_head_internal.max()) + " J";
+    }
+    return "?";
+}
+
 std::string report_markdown(const StudyFile& study, const HeadImpactInputs& inputs, const fe::HeadImpactResult& r,
                             const std::vector<Overlay>& overlays, const std::vector<HeadImpactInputs>& overlay_inputs) {
     const fe::HeadImpactSpec& s = inputs.spec;
@@ -304,11 +328,8 @@ std::string report_markdown(const StudyFile& study, const HeadImpactInputs& inpu
           (s.padding.quarter_symmetry ? " (a quarter of the block, symmetry planes x = 0 and y = 0)" : "") + ", " +
           std::to_string(r.cycles) + " cycles in " + fmt("%.2f", r.wall_time) + " s of wall time.\n\n";
     md += "## Set-up\n\n";
-    md += "- Headform: " + std::string(s.headform.kind == fe::HeadformKind::RigidSphere ? "rigid sphere, radius " + fmt("%.4f", s.headform.radius) + " m"
-                                       : s.headform.kind == fe::HeadformKind::RigidEllipsoid ? "rigid ellipsoid"
-                                                                                             : "rigid flat plate") +
-          ", mass " + fmt("%.3f", s.headform.mass) + " kg, impact speed " + fmt("%.3f", speed) + " m/s (" +
-          fmt("%.1f", speed / ft) + " ft/s).\n";
+    md += "- Headform: " + headform_text(s.headform, r) + ", mass " + fmt("%.3f", s.headform.mass) + " kg, impact speed " +
+          fmt("%.3f", speed) + " m/s (" + fmt("%.1f", speed / ft) + " ft/s).\n";
     md += "- Padding: " + fmt("%.3f", s.padding.length) + " x " + fmt("%.3f", s.padding.width) + " m, " +
           fmt("%.4f", thickness) + " m (" + fmt("%.2f", thickness / in) + " in) thick, " +
           (s.padding.rigid_backing ? "rigid backing" : "free back face") + ", " +
@@ -475,15 +496,18 @@ StudyOutcome run_head_impact(const StudyFile& study, ResultDir& results, const P
 Schema head_impact_schema() {
     Schema s;
     // Headform.
-    s.string("headform.kind", "rigid_sphere, rigid_ellipsoid or flat_plate (a rigid impactor wider than the block)")
+    s.string("headform.kind",
+             "rigid_sphere, rigid_ellipsoid, flat_plate (a rigid impactor wider than the block) or deformable_sphere "
+             "(a ball of hexahedra in node-to-surface contact with the padding, as the seed modelled its head)")
         .default_text("rigid_sphere")
-        .one_of({"rigid_sphere", "rigid_ellipsoid", "flat_plate"});
+        .one_of({"rigid_sphere", "rigid_ellipsoid", "flat_plate", "deformable_sphere"});
     s.quantity("headform.mass", Dimension::Mass, "head mass (Hybrid II 50th head: 4.54 kg, 49 CFR 572 subpart B)")
         .default_text("4.54 kg")
         .above(0.0)
         .at_most(1000.0);
     s.quantity("headform.radius", Dimension::Length,
-               "rigid_sphere radius (default: an estimate of the Hybrid II forehead curvature; the seed gives none)")
+               "rigid_sphere and deformable_sphere radius (default: an estimate of the Hybrid II forehead curvature; the "
+               "seed gives none)")
         .default_text("0.0825 m")
         .above(0.0)
         .at_most(10.0);
@@ -491,6 +515,20 @@ Schema head_impact_schema() {
         .default_texts({"0.0825 m", "0.0825 m", "0.0825 m"})
         .above(0.0)
         .items(3, 3);
+    s.integer("headform.elements_radius",
+              "deformable_sphere: elements from the centre to the surface (an inner cube and mapped shells)")
+        .default_value(6)
+        .at_least(2)
+        .at_most(40);
+    s.string("headform.material",
+             "deformable_sphere: material preset of the head (seed_head: the seed's E 6.5 GPa, nu 0.22); its density "
+             "is replaced by the one that makes the meshed ball weigh headform.mass")
+        .default_text("seed_head")
+        .one_of({"seed_head", "steel", "seed_rigid_foam", "seed_ideal_padding"});
+    s.quantity("headform.E", Dimension::Pressure, "deformable_sphere: Young's modulus, overriding the preset's")
+        .make_optional()
+        .above(0.0);
+    s.number("headform.nu", "deformable_sphere: Poisson's ratio, overriding the preset's").make_optional().at_least(0.0).below(0.5);
     s.quantity("headform.velocity", Dimension::Velocity, "impact speed normal to the padding face (toward it)")
         .default_text("36 ft/s")
         .above(0.0)
@@ -600,6 +638,11 @@ HeadImpactInputs head_impact_inputs(const Values& v) {
     h.velocity = {v.number("headform.tangential_velocity"), 0.0, -v.number("headform.velocity")};
     const auto& point = v.numbers("headform.impact_point");
     h.impact_point = {point[0], point[1]};
+    h.elements_radius = static_cast<int>(v.integer("headform.elements_radius"));
+    h.material = fe::material_preset(v.string("headform.material"));
+    if (v.has("headform.E") || v.has("headform.nu")) h.material.name += " (modified)";
+    if (v.has("headform.E")) h.material.youngs_modulus = v.number("headform.E");
+    if (v.has("headform.nu")) h.material.poissons_ratio = v.number("headform.nu");
 
     fe::PaddingSpec& p = s.padding;
     p.length = v.number("padding.length");

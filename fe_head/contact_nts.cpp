@@ -1,0 +1,322 @@
+#include "fe_head/contact_nts.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace crushpad::fe {
+
+namespace {
+
+// Below this many slaves the pass runs on one thread (a slave's projections cost about as much
+// as a few elements' updates, so the break-even is lower than the element loop's).
+constexpr std::ptrdiff_t parallel_threshold = 512;
+
+double face_area(const NodeState& nd, const Face& f) {
+    const auto p = [&](int k) { return static_cast<std::size_t>(f[static_cast<std::size_t>(k)]); };
+    const double d1[3] = {nd.x[p(2)] - nd.x[p(0)], nd.y[p(2)] - nd.y[p(0)], nd.z[p(2)] - nd.z[p(0)]};
+    const double d2[3] = {nd.x[p(3)] - nd.x[p(1)], nd.y[p(3)] - nd.y[p(1)], nd.z[p(3)] - nd.z[p(1)]};
+    const double cx = d1[1] * d2[2] - d1[2] * d2[1];
+    const double cy = d1[2] * d2[0] - d1[0] * d2[2];
+    const double cz = d1[0] * d2[1] - d1[1] * d2[0];
+    return 0.5 * std::sqrt(cx * cx + cy * cy + cz * cz);
+}
+
+double stiffest_under(const NodeState& nd, std::size_t i, const std::vector<double>& mv) {
+    double best = 0.0;
+    for (auto c = nd.corner_begin[i]; c < nd.corner_begin[i + 1]; ++c)
+        best = std::max(best, mv[static_cast<std::size_t>(nd.corner[static_cast<std::size_t>(c)] / 8)]);
+    return best;
+}
+
+// Closest point of p on the bilinear face q (x = a0 + a1 xi + a2 eta + a3 xi eta), by Newton on
+// the two tangency conditions, clamped to [-1, 1]^2. Returns the point c, the unit normal n
+// (x_xi x x_eta: the right-hand rule of the node order) and the local coordinates.
+void project(const double q[3][4], const double p[3], double c[3], double n[3], double& xi,
+             double& eta) {
+    double a0[3], a1[3], a2[3], a3[3];
+    for (int d = 0; d < 3; ++d) {
+        a0[d] = 0.25 * (q[d][0] + q[d][1] + q[d][2] + q[d][3]);
+        a1[d] = 0.25 * (-q[d][0] + q[d][1] + q[d][2] - q[d][3]);
+        a2[d] = 0.25 * (-q[d][0] - q[d][1] + q[d][2] + q[d][3]);
+        a3[d] = 0.25 * (q[d][0] - q[d][1] + q[d][2] - q[d][3]);
+    }
+    xi = 0.0;
+    eta = 0.0;
+    double tx[3], te[3];
+    for (int it = 0; it < 8; ++it) {
+        double r[3];
+        for (int d = 0; d < 3; ++d) {
+            tx[d] = a1[d] + a3[d] * eta;
+            te[d] = a2[d] + a3[d] * xi;
+            r[d] = a0[d] + a1[d] * xi + a2[d] * eta + a3[d] * xi * eta - p[d];
+        }
+        const double f1 = r[0] * tx[0] + r[1] * tx[1] + r[2] * tx[2];
+        const double f2 = r[0] * te[0] + r[1] * te[1] + r[2] * te[2];
+        const double j11 = tx[0] * tx[0] + tx[1] * tx[1] + tx[2] * tx[2];
+        const double j22 = te[0] * te[0] + te[1] * te[1] + te[2] * te[2];
+        const double j12 = tx[0] * te[0] + tx[1] * te[1] + tx[2] * te[2] +
+                           r[0] * a3[0] + r[1] * a3[1] + r[2] * a3[2];
+        const double det = j11 * j22 - j12 * j12;
+        if (!(det > 0.0)) break;
+        const double dxi = (j22 * f1 - j12 * f2) / det;
+        const double deta = (j11 * f2 - j12 * f1) / det;
+        const double xi_new = std::clamp(xi - dxi, -1.0, 1.0);
+        const double eta_new = std::clamp(eta - deta, -1.0, 1.0);
+        const bool done = std::abs(xi_new - xi) + std::abs(eta_new - eta) < 1e-12;
+        xi = xi_new;
+        eta = eta_new;
+        if (done) break;
+    }
+    for (int d = 0; d < 3; ++d) {
+        tx[d] = a1[d] + a3[d] * eta;
+        te[d] = a2[d] + a3[d] * xi;
+        c[d] = a0[d] + a1[d] * xi + a2[d] * eta + a3[d] * xi * eta;
+    }
+    n[0] = tx[1] * te[2] - tx[2] * te[1];
+    n[1] = tx[2] * te[0] - tx[0] * te[2];
+    n[2] = tx[0] * te[1] - tx[1] * te[0];
+    const double nn = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (int d = 0; d < 3; ++d) n[d] /= nn;
+}
+
+}  // namespace
+
+PenaltySurface penalty_surface(const NodeState& nd, const std::vector<std::int32_t>& conn,
+                               const std::vector<Face>& faces, const std::vector<double>& mv) {
+    PenaltySurface out;
+    out.faces = faces;
+    out.face_kappa.resize(faces.size());
+    std::vector<double> area(nd.x.size(), 0.0), kappa(nd.x.size(), 0.0);
+    for (std::size_t j = 0; j < faces.size(); ++j) {
+        const Face& f = faces[j];
+        const auto first = static_cast<std::size_t>(f[0]);
+        double m = -1.0;
+        for (auto c = nd.corner_begin[first]; c < nd.corner_begin[first + 1] && m < 0.0; ++c) {
+            const auto e = static_cast<std::size_t>(nd.corner[static_cast<std::size_t>(c)] / 8);
+            const auto* en = &conn[8 * e];
+            bool all = true;
+            for (int q = 1; q < 4; ++q) all = all && std::find(en, en + 8, f[static_cast<std::size_t>(q)]) != en + 8;
+            if (all) m = mv[e];
+        }
+        if (m < 0.0)
+            for (auto n : f) m = std::max(m, stiffest_under(nd, static_cast<std::size_t>(n), mv));
+        const double a = face_area(nd, f);
+        out.face_kappa[j] = m * a;
+        for (auto n : f) {
+            const auto i = static_cast<std::size_t>(n);
+            area[i] += a / 4.0;
+            kappa[i] = std::max(kappa[i], m * a);
+        }
+    }
+    for (std::size_t i = 0; i < area.size(); ++i) {
+        if (area[i] <= 0.0) continue;
+        out.node.push_back(static_cast<std::int32_t>(i));
+        out.node_area.push_back(area[i]);
+        out.node_kappa.push_back(kappa[i]);
+    }
+    return out;
+}
+
+NodeToSurfaceContact::NodeToSurfaceContact(const PenaltySurface& slaves, const PenaltySurface& masters,
+                                           double scale, double friction)
+    : slave_(slaves.node), slave_area_(slaves.node_area), slave_kappa_(slaves.node_kappa),
+      faces_(masters.faces), face_kappa_(masters.face_kappa), master_node_(masters.node),
+      master_area_(masters.node_area), master_kappa_(masters.node_kappa), scale_(scale),
+      friction_(friction) {
+    touched_ = slave_;
+    touched_.insert(touched_.end(), master_node_.begin(), master_node_.end());
+    std::sort(touched_.begin(), touched_.end());
+    touched_.erase(std::unique(touched_.begin(), touched_.end()), touched_.end());
+    const std::size_t ns = slave_.size();
+    hit_face_.assign(ns, -1);
+    hit_force_.assign(3 * ns, 0.0);
+    hit_shape_.assign(4 * ns, 0.0);
+    hit_energy_.assign(ns, 0.0);
+    hit_friction_.assign(ns, 0.0);
+}
+
+bool NodeToSurfaceContact::needs_rebuild(const NodeState& nd) const {
+    if (builds_ == 0) return true;
+    const double limit = moved_ * moved_;
+    for (std::size_t t = 0; t < touched_.size(); ++t) {
+        const auto i = static_cast<std::size_t>(touched_[t]);
+        const double dx = nd.x[i] - x_build_[t], dy = nd.y[i] - y_build_[t], dz = nd.z[i] - z_build_[t];
+        if (dx * dx + dy * dy + dz * dz > limit) return true;
+    }
+    return false;
+}
+
+void NodeToSurfaceContact::rebuild(const NodeState& nd) {
+    double extent = 0.0;
+    for (const Face& f : faces_) {
+        const std::vector<double>* c[3] = {&nd.x, &nd.y, &nd.z};
+        for (const auto* v : c) {
+            double lo = (*v)[static_cast<std::size_t>(f[0])], hi = lo;
+            for (int k = 1; k < 4; ++k) {
+                lo = std::min(lo, (*v)[static_cast<std::size_t>(f[static_cast<std::size_t>(k)])]);
+                hi = std::max(hi, (*v)[static_cast<std::size_t>(f[static_cast<std::size_t>(k)])]);
+            }
+            extent = std::max(extent, hi - lo);
+        }
+    }
+    margin_ = extent;
+    depth_ = 0.5 * extent;
+    moved_ = 0.25 * extent;
+    search_.build(nd.x.data(), nd.y.data(), nd.z.data(), slave_, faces_, margin_, candidates_);
+    x_build_.resize(touched_.size());
+    y_build_.resize(touched_.size());
+    z_build_.resize(touched_.size());
+    for (std::size_t t = 0; t < touched_.size(); ++t) {
+        const auto i = static_cast<std::size_t>(touched_[t]);
+        x_build_[t] = nd.x[i];
+        y_build_[t] = nd.y[i];
+        z_build_[t] = nd.z[i];
+    }
+    ++builds_;
+}
+
+double NodeToSurfaceContact::add_forces(NodeState& nd, double dt) {
+    if (faces_.empty() || slave_.empty()) return 0.0;
+    if (needs_rebuild(nd)) rebuild(nd);
+    const auto ns = static_cast<std::ptrdiff_t>(slave_.size());
+    const NodeState& cn = nd;
+#pragma omp parallel for schedule(static) if (ns > parallel_threshold)
+    for (std::ptrdiff_t si = 0; si < ns; ++si) {
+        const auto s = static_cast<std::size_t>(si);
+        hit_face_[s] = -1;
+        hit_energy_[s] = 0.0;
+        hit_friction_[s] = 0.0;
+        const auto i = static_cast<std::size_t>(slave_[s]);
+        const double p[3] = {cn.x[i], cn.y[i], cn.z[i]};
+        double best = depth_ * depth_, best_c[3] = {0, 0, 0}, best_n[3] = {0, 0, 1}, bxi = 0, beta = 0;
+        std::int32_t best_face = -1;
+        for (auto k = candidates_.begin[s]; k < candidates_.begin[s + 1]; ++k) {
+            const auto fj = static_cast<std::size_t>(candidates_.face[static_cast<std::size_t>(k)]);
+            const Face& f = faces_[fj];
+            double q[3][4];
+            bool near = true;  // cheap reject: the face's current box grown by the depth limit
+            for (int a = 0; a < 4; ++a) {
+                const auto v = static_cast<std::size_t>(f[static_cast<std::size_t>(a)]);
+                q[0][a] = cn.x[v];
+                q[1][a] = cn.y[v];
+                q[2][a] = cn.z[v];
+            }
+            for (int d = 0; d < 3 && near; ++d) {
+                const double lo = std::min(std::min(q[d][0], q[d][1]), std::min(q[d][2], q[d][3]));
+                const double hi = std::max(std::max(q[d][0], q[d][1]), std::max(q[d][2], q[d][3]));
+                near = p[d] >= lo - depth_ && p[d] <= hi + depth_;
+            }
+            if (!near) continue;
+            double c[3], n[3], xi, eta;
+            project(q, p, c, n, xi, eta);
+            const double d2 = (p[0] - c[0]) * (p[0] - c[0]) + (p[1] - c[1]) * (p[1] - c[1]) +
+                              (p[2] - c[2]) * (p[2] - c[2]);
+            if (d2 < best) {
+                best = d2;
+                best_face = static_cast<std::int32_t>(fj);
+                for (int d = 0; d < 3; ++d) {
+                    best_c[d] = c[d];
+                    best_n[d] = n[d];
+                }
+                bxi = xi;
+                beta = eta;
+            }
+        }
+        if (best_face < 0) continue;
+        const double gap = (p[0] - best_c[0]) * best_n[0] + (p[1] - best_c[1]) * best_n[1] +
+                           (p[2] - best_c[2]) * best_n[2];
+        if (gap >= 0.0) continue;
+        const auto fj = static_cast<std::size_t>(best_face);
+        const double k = scale_ * slave_area_[s] * std::min(slave_kappa_[s], face_kappa_[fj]);
+        const double fn = -k * gap;
+        double f[3] = {fn * best_n[0], fn * best_n[1], fn * best_n[2]};
+        const double shape[4] = {0.25 * (1 - bxi) * (1 - beta), 0.25 * (1 + bxi) * (1 - beta),
+                                 0.25 * (1 + bxi) * (1 + beta), 0.25 * (1 - bxi) * (1 + beta)};
+        if (friction_ > 0.0 && dt > 0.0) {
+            double vr[3] = {cn.vx[i], cn.vy[i], cn.vz[i]};
+            for (int a = 0; a < 4; ++a) {
+                const auto v = static_cast<std::size_t>(faces_[fj][static_cast<std::size_t>(a)]);
+                vr[0] -= shape[a] * cn.vx[v];
+                vr[1] -= shape[a] * cn.vy[v];
+                vr[2] -= shape[a] * cn.vz[v];
+            }
+            const double vn = vr[0] * best_n[0] + vr[1] * best_n[1] + vr[2] * best_n[2];
+            const double vt[3] = {vr[0] - vn * best_n[0], vr[1] - vn * best_n[1], vr[2] - vn * best_n[2]};
+            const double vt_abs = std::sqrt(vt[0] * vt[0] + vt[1] * vt[1] + vt[2] * vt[2]);
+            if (vt_abs > 0.0) {
+                const double ft = std::min(friction_ * fn, cn.mass[i] * vt_abs / dt);
+                for (int d = 0; d < 3; ++d) f[d] -= ft * vt[d] / vt_abs;
+                hit_friction_[s] = ft * vt_abs * dt;
+            }
+        }
+        hit_face_[s] = best_face;
+        for (int d = 0; d < 3; ++d) hit_force_[3 * s + static_cast<std::size_t>(d)] = f[d];
+        for (int a = 0; a < 4; ++a) hit_shape_[4 * s + static_cast<std::size_t>(a)] = shape[a];
+        hit_energy_[s] = 0.5 * k * gap * gap;
+    }
+
+    // Gather in slave order: the slave gets f, the face's nodes -N_a f.
+    double energy = 0.0;
+    active_ = 0;
+    for (std::size_t s = 0; s < slave_.size(); ++s) {
+        if (hit_face_[s] < 0) continue;
+        ++active_;
+        const auto i = static_cast<std::size_t>(slave_[s]);
+        const double* f = &hit_force_[3 * s];
+        nd.fcx[i] += f[0];
+        nd.fcy[i] += f[1];
+        nd.fcz[i] += f[2];
+        const Face& face = faces_[static_cast<std::size_t>(hit_face_[s])];
+        for (int a = 0; a < 4; ++a) {
+            const auto v = static_cast<std::size_t>(face[static_cast<std::size_t>(a)]);
+            const double w = hit_shape_[4 * s + static_cast<std::size_t>(a)];
+            nd.fcx[v] -= w * f[0];
+            nd.fcy[v] -= w * f[1];
+            nd.fcz[v] -= w * f[2];
+        }
+        energy += hit_energy_[s];
+        friction_work_ += hit_friction_[s];
+    }
+    return energy;
+}
+
+double NodeToSurfaceContact::time_step(const NodeState& nd) const {
+    double slave_kappa_max = 0.0, face_kappa_max = 0.0;
+    for (double k : slave_kappa_) slave_kappa_max = std::max(slave_kappa_max, k);
+    for (double k : face_kappa_) face_kappa_max = std::max(face_kappa_max, k);
+    double dt = std::numeric_limits<double>::infinity();
+    auto bound = [&](std::int32_t node, double k) {
+        if (k > 0.0) dt = std::min(dt, 2.0 * std::sqrt(nd.mass[static_cast<std::size_t>(node)] / k));
+    };
+    for (std::size_t s = 0; s < slave_.size(); ++s)
+        bound(slave_[s], scale_ * slave_area_[s] * std::min(slave_kappa_[s], face_kappa_max));
+    for (std::size_t j = 0; j < master_node_.size(); ++j)
+        bound(master_node_[j], 2.0 * scale_ * master_area_[j] * std::min(master_kappa_[j], slave_kappa_max));
+    return dt;
+}
+
+PlaneContact::PlaneContact(const PenaltySurface& surface, double z0, double scale, const NodeState& state)
+    : node_(surface.node), z0_(z0), time_step_(std::numeric_limits<double>::infinity()) {
+    for (std::size_t j = 0; j < node_.size(); ++j) {
+        const double k = scale * surface.node_area[j] * surface.node_kappa[j];
+        stiffness_.push_back(k);
+        if (k > 0.0)
+            time_step_ = std::min(time_step_, 2.0 * std::sqrt(state.mass[static_cast<std::size_t>(node_[j])] / k));
+    }
+}
+
+double PlaneContact::add_forces(NodeState& nd) {
+    double energy = 0.0;
+    touching_ = false;
+    for (std::size_t j = 0; j < node_.size(); ++j) {
+        const auto i = static_cast<std::size_t>(node_[j]);
+        const double gap = nd.z[i] - z0_;
+        if (gap >= 0.0) continue;
+        touching_ = true;
+        nd.fcz[i] += -stiffness_[j] * gap;
+        energy += 0.5 * stiffness_[j] * gap * gap;
+    }
+    return energy;
+}
+
+}  // namespace crushpad::fe

@@ -11,9 +11,10 @@
 //    within d / 2 + 2 (d / 4) = d of its box at the build). d is the largest face extent at the
 //    build, so the grid cells are about one face (plus margins) wide.
 //  - each slave projects onto its candidates (closest point of the bilinear face, clamped to
-//    it), keeps the closest one and, when it lies behind it (gap g < 0) by at most d / 2, gets
-//    the penalty force -k g n, k = min(k_slave, k_face), plus Coulomb friction capped so that it
-//    at most stops the relative slip in one step. The face's 4 nodes get minus that force times
+//    it), keeps the closest one (the lower face index on a tie) and, when it lies behind it
+//    (gap g < 0) within d / 2, gets the penalty force -k g n, k = scale A_slave min(kappa_slave,
+//    kappa_face) (PenaltySurface below: the softer side's pressure per penetration), plus Coulomb
+//    friction capped so that it at most stops the relative slip in one step. The face's 4 nodes get minus that force times
 //    the bilinear shape functions at the contact point, so momentum is conserved exactly.
 //  - slaves compute their own forces into per-slave arrays (in parallel above a size); a serial
 //    gather in slave order then adds them to the nodes: no atomics, the same bits at any thread
@@ -30,11 +31,9 @@ namespace crushpad::fe {
 /// A contact surface and its penalty data. kappa = M A_f / V (Pa/m) of a face is the pressure per
 /// unit penetration of its element (M the P-wave modulus, V the volume, A_f the face's area:
 /// M / h for an element of thickness h); a node has its tributary area A (a quarter of each of
-/// its faces) and the largest kappa of its faces. A node's penalty is k = scale A kappa: the
-/// k = scale M A^2 / V of the rigid headform's contact at a node inside a uniform surface, but
-/// the same pressure per penetration up to the surface's edges (M A^2 / V would make an edge
-/// node 2 and a corner node 4 times softer per unit area, and a uniform pressure would not be
-/// transmitted uniformly).
+/// its faces) and the largest kappa of its faces. A node's penalty is k = scale A kappa, the
+/// k = scale M A a / V of the rigid headform's contact nodes (ContactControls): a uniform gap
+/// gives a uniform pressure, up to the surface's edges.
 struct PenaltySurface {
     std::vector<Face> faces;
     std::vector<double> face_kappa;

@@ -125,13 +125,6 @@ fe::Material material_of(const Values& t) {
     }
     // Array elements (headform.impact_point[0]) point at the array; the solver's velocity vector
     // is (tangential_velocity, 0, -velocity); a too-large mesh at the element size.
-    // headform.material.<field>: the override key if the study gives one, else the preset's line.
-    const std::string head_material = "headform.material.";
-    if (key.rfind(head_material, 0) == 0) {
-        const std::string field = key.substr(head_material.size());
-        if ((field == "E" || field == "nu") && v.has("headform." + field)) throw v.error("headform." + field, problem);
-        throw v.error("headform.material", field + " (from the preset): " + problem);
-    }
     std::string base = key.substr(0, key.find('['));
     if (base == "headform.velocity")
         base = key == "headform.velocity[0]" ? "headform.tangential_velocity" : "headform.velocity";

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "core/error.hpp"
 #include "fe_head/head_impact.hpp"
 #include "fe_head/solver.hpp"
 
@@ -171,6 +172,28 @@ TEST(DeformableHead, OneAndTwoThreadsAreBitIdentical) {
     EXPECT_EQ(one.energies().contact, two.energies().contact);
     EXPECT_EQ(one.impactor_sample().force[2], two.impactor_sample().force[2]);
     EXPECT_EQ(one.time(), two.time());
+}
+
+TEST(DeformableHead, BadHeadInputIsRefusedWithItsKey) {
+    HeadImpactSpec spec;
+    spec.headform.kind = HeadformKind::DeformableSphere;
+    auto message = [&] {
+        try {
+            validate(spec);
+        } catch (const Error& e) {
+            return std::string(e.what());
+        }
+        return std::string("accepted");
+    };
+    spec.headform.elements_radius = 1;
+    EXPECT_EQ(message().rfind("headform.elements_radius: 1 is not valid", 0), 0u) << message();
+    spec.headform.elements_radius = 6;
+    spec.headform.material.poissons_ratio = 0.6;
+    EXPECT_EQ(message().rfind("headform.material.nu: 0.6 is not valid", 0), 0u) << message();
+    spec.headform.material.poissons_ratio = 0.22;
+    spec.headform.radius = -0.1;
+    EXPECT_EQ(message().rfind("headform.radius: -0.1 is not valid", 0), 0u) << message();
+    EXPECT_EQ(headform_kind_from_string("deformable_sphere"), HeadformKind::DeformableSphere);
 }
 
 }  // namespace

@@ -132,6 +132,66 @@ TEST(HeadImpactKind, GeometryChecksOfTheSolverPointAtTheStudyLine) {
     expect_refused("[compare]\nstudies = \"other.toml\"\n", {"bad.toml:5:", "compare.studies"});
 }
 
+TEST(HeadImpactKind, DeformableHeadFieldsAreCheckedAndPointAtTheStudyLine) {
+    const std::string head = "[headform]\nkind = \"deformable_sphere\"\n";
+    expect_refused(head + "elements_radius = 1\n", {"bad.toml:6:", "headform.elements_radius", ">= 2"});
+    expect_refused(head + "elements_radius = 41\n", {"bad.toml:6:", "headform.elements_radius", "<= 40"});
+    expect_refused(head + "elements_radius = 2.5\n", {"bad.toml:6:", "headform.elements_radius"});
+    expect_refused(head + "material = \"unobtanium\"\n", {"bad.toml:6:", "headform.material", "seed_head"});
+    expect_refused(head + "E = \"0 Pa\"\n", {"bad.toml:6:", "headform.E", "> 0"});
+    expect_refused(head + "E = \"6.5 furlongs\"\n", {"bad.toml:6:", "headform.E"});
+    expect_refused(head + "nu = 0.5\n", {"bad.toml:6:", "headform.nu", "< 0.5"});
+    expect_refused(head + "nu = -0.1\n", {"bad.toml:6:", "headform.nu", ">= 0"});
+    expect_refused(head + "radius = \"0 m\"\n", {"bad.toml:6:", "headform.radius", "> 0"});
+    // The solver's check of the element count of padding and head together, at the head's line.
+    expect_refused(head + "elements_radius = 40\n[padding]\nelement_size = \"1.9 mm\"\n",
+                   {"bad.toml:6:", "headform.elements_radius", "together"});
+}
+
+TEST(HeadImpactKind, DeformableHeadInputsAreConverted) {
+    const StudyFile study = load_study_text(header +
+                                                "[headform]\nkind = \"deformable_sphere\"\nelements_radius = 4\n"
+                                                "material = \"seed_head\"\nE = \"1 GPa\"\nradius = \"90 mm\"\n",
+                                            "ok.toml");
+    const HeadImpactInputs in = head_impact_inputs(study.values);
+    EXPECT_EQ(in.spec.headform.kind, fe::HeadformKind::DeformableSphere);
+    EXPECT_EQ(in.spec.headform.elements_radius, 4);
+    EXPECT_DOUBLE_EQ(in.spec.headform.material.youngs_modulus, 1e9);
+    EXPECT_DOUBLE_EQ(in.spec.headform.material.poissons_ratio, 0.22);  // from the preset
+    EXPECT_EQ(in.spec.headform.material.name, "seed_head (modified)");
+    EXPECT_DOUBLE_EQ(in.spec.headform.radius, 0.09);
+    // Without the keys: the defaults (6 elements, the seed's head).
+    const StudyFile plain = load_study_text(header + "[headform]\nkind = \"deformable_sphere\"\n", "ok.toml");
+    const HeadImpactInputs d = head_impact_inputs(plain.values);
+    EXPECT_EQ(d.spec.headform.elements_radius, 6);
+    EXPECT_DOUBLE_EQ(d.spec.headform.material.youngs_modulus, 6.5e9);
+    EXPECT_EQ(d.spec.headform.material.name, "seed_head");
+}
+
+TEST(HeadImpactKind, ASmallDeformableHeadRunReportsItsHead) {
+    const StudyFile study = load_study_text(header +
+                                                "[headform]\nkind = \"deformable_sphere\"\nelements_radius = 2\n"
+                                                "velocity = \"3 m/s\"\nradius = \"50 mm\"\nmass = \"1 kg\"\nE = \"50 MPa\"\n"
+                                                "[padding]\nlength = \"0.1 m\"\nwidth = \"0.1 m\"\nelements_length = 4\n"
+                                                "elements_width = 4\nquarter_symmetry = true\n"
+                                                "[[padding.layers]]\nthickness = \"0.05 m\"\nelements = 3\nmaterial = \"seed_ideal_padding\"\n"
+                                                "[solver]\nend_time = \"10 ms\"\n",
+                                            "small.toml");
+    const auto dir = std::filesystem::temp_directory_path() / ("crushpad_deformable_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
+    ResultDir results(dir);
+    study.kind->run(study, results, [](double, std::string_view) {});
+    const nlohmann::json summary = nlohmann::json::parse(testing::read_text((dir / "summary.json").string()));
+    const double rho = summary["outputs"]["head_density_kg_m3"].get<double>();
+    // 1 kg in the meshed ball of radius 0.05 m, whose 32 elements hold 74% of the sphere's volume.
+    EXPECT_GT(rho, 1.0 / (4.0 / 3.0 * 3.14159 * 0.05 * 0.05 * 0.05));
+    EXPECT_LT(rho, 1.5 / (4.0 / 3.0 * 3.14159 * 0.05 * 0.05 * 0.05));
+    EXPECT_GT(summary["outputs"]["max_crush_m"].get<double>(), 0.0);
+    const std::string report = testing::read_text((dir / "report.md").string());
+    EXPECT_NE(report.find("deformable hex sphere"), std::string::npos);
+    std::filesystem::remove_all(dir);
+}
+
 TEST(HeadImpactKind, InputsAreConvertedToTheSolverSpecInSI) {
     const StudyFile study = load_study_text(header +
                                                 "[headform]\nmass = \"10 lbm\"\nvelocity = \"36 ft/s\"\nradius = \"3 in\"\n"

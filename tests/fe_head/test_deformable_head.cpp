@@ -89,9 +89,9 @@ TEST(DeformableHead, ElasticImpactConservesEnergyAndExchangesMomentumExactly) {
 
 // A stiff deformable head (the seed's E 6.5 GPa) and the rigid sphere of the same mass and
 // radius onto the same crushable foam pad: the head hardly deforms, so they must agree, the
-// closer the finer the head's facets. Measured when written (rigid: 766 N, 17.2 g, HIC 11.0,
-// crush 23.4 mm): elements_radius 4: +3.2% force, +3.2% g, HIC +18%, crush +5.4%;
-// elements_radius 6: -0.5% force, -0.8% g, HIC +6.2%, crush +1.5%. HIC goes as a^2.5 over its
+// closer the finer the head's facets. Measured when written (rigid: 769 N, 17.3 g, HIC 11.1,
+// crush 23.1 mm): elements_radius 4: +2.8% force, +2.9% g, HIC +17.5%, crush +6.6%;
+// elements_radius 6: -0.8% force, -1.1% g, HIC +5.6%, crush +2.7%. HIC goes as a^2.5 over its
 // window: with 6 elements the faceted head's pulse is 8% shorter within it and 6% higher (the
 // flat facets load the foam a little sooner than the sphere: +8% force at 15 ms for the same
 // crush), which the peak and the crush hardly show.

@@ -171,8 +171,10 @@ core::LineChart chart_of(const CrushChartInputs& inputs, const CrushChartResult&
                     s.y.push_back(c.points[i].x);
                 }
             if (s.x.empty()) continue;
-            s.style = core::LineStyle::LinePoints;
-            s.color = fe_palette[mi % std::size(fe_palette)] + 0 * static_cast<int>(li);
+            // One colour per material; the first limit joined by lines, the others points only
+            // (a padding on the verge of bottoming out meets both limits at the same thickness).
+            s.style = li == 0 ? core::LineStyle::LinePoints : core::LineStyle::Points;
+            s.color = fe_palette[mi % std::size(fe_palette)];
             chart.series.push_back(std::move(s));
         }
     }

@@ -414,7 +414,11 @@ StudyOutcome run_doe(const StudyFile& study, ResultDir& results, const Progress&
     md += "- This run computed " + std::to_string(sweep.computed) + " cases and reused " + std::to_string(sweep.reused) +
           " from cases.csv in " + fmt("%.1f", sweep.wall_time) + " s of wall time";
     if (sweep.computed > 0) md += ": **" + fmt("%.1f", sweep.cases_per_minute()) + " cases per minute**";
-    md += ". " + std::to_string(ok) + " cases succeeded, " + std::to_string(sweep.failed) + " failed.\n\n";
+    double case_seconds = 0.0;
+    for (const auto& c : cases) case_seconds += c.wall_time;
+    md += ". " + std::to_string(ok) + " cases succeeded, " + std::to_string(sweep.failed) +
+          " failed. The cases took " + fmt("%.1f", case_seconds) + " s of one core each in all (" +
+          fmt("%.1f", case_seconds > 0.0 ? 60.0 * n / case_seconds : 0.0) + " cases per core-minute).\n\n";
     if (sweep.failed > 0) {
         md += "Failed cases (their errors are in cases.csv):\n\n";
         int shown = 0;
@@ -441,6 +445,16 @@ StudyOutcome run_doe(const StudyFile& study, ResultDir& results, const Progress&
                   (f.confirmed ? fmt("%+.1f", 100.0 * (f.predicted - *f.confirmed) / *f.confirmed) + "%" : std::string()) + " |\n";
         }
         md += "\n";
+        md += "A surface's prediction is uncertain by about its cross-validated error";
+        if (in.log_response) {
+            md += " (in log10: an RMSE r is a factor 10^r,";
+            for (std::size_t i = 0; i < fits.size(); ++i)
+                md += std::string(i ? "," : "") + " " + fmt("%.2g", std::pow(10.0, fits[i].cv.rmse)) + " for the " +
+                      fits[i].surrogate->name();
+            md += ")";
+        }
+        md += "; a minimum found on a surface is biased low by it, so the confirming run, not the prediction, is the "
+              "number to design to. Where they differ much, add design points around the minimum.\n\n";
         for (const auto& f : fits) {
             md += "### " + f.response + ": " + f.surrogate->name() + "\n\n```\n" + f.surrogate->summary() + "\n```\n\n";
             const std::string stem = f.response + "_" + f.model;

@@ -147,6 +147,12 @@ void check_fe_crush(const FeCrushSpec& spec) { load_models(spec); }
 FeCrushResult compute_fe_crush_curves(const FeCrushSpec& spec) {
     const auto start = std::chrono::steady_clock::now();
     const std::vector<ModelTemplate> models = load_models(spec);
+    if (!spec.cache.empty()) {
+        std::vector<std::pair<std::string, std::string>> prints;
+        for (std::size_t i = 0; i < models.size(); ++i) prints.emplace_back(spec.materials[i].name, models[i].fingerprint());
+        prints.emplace_back("keys", spec.thickness_key + "|" + spec.velocity_key + "|" + spec.response);
+        check_model_fingerprints(spec.cache.parent_path() / "fe_models.fingerprint", prints);
+    }
     RunCache cache(spec);
     FeCrushResult result;
     std::vector<doe::RootProblem> problems;

@@ -249,7 +249,8 @@ StudyOutcome run_doe(const StudyFile& study, ResultDir& results, const Progress&
     const doe::Design design = make_checked_design(study, in);
     const int n = design.size();
 
-    // The sweep: resumable, crash-safe, in parallel over cases.
+    // The sweep: resumable, crash-safe, in parallel over cases; never on cases of another model.
+    check_model_fingerprints(results.directory() / "model.fingerprint", {{in.model_file.string(), model.fingerprint()}});
     progress(0.0, "running " + std::to_string(n) + " cases");
     doe::SweepOptions opt;
     opt.directory = results.directory();

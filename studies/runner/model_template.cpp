@@ -1,6 +1,7 @@
 #include "studies/runner/model_template.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -111,6 +112,33 @@ ModelTemplate::ModelTemplate(const std::filesystem::path& file)
     std::ostringstream text;
     text << in.rdbuf();
     doc_->table = parse_toml(text.str(), file.string());
+    std::uint64_t h = 1469598103934665603ull;  // FNV-1a 64
+    for (unsigned char c : text.str()) {
+        h ^= c;
+        h *= 1099511628211ull;
+    }
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+    fingerprint_ = hex;
+}
+
+void check_model_fingerprints(const std::filesystem::path& file,
+                              const std::vector<std::pair<std::string, std::string>>& name_and_fingerprint) {
+    std::string expected;
+    for (const auto& [name, print] : name_and_fingerprint) expected += name + " " + print + "\n";
+    std::ifstream in(file, std::ios::binary);
+    if (!in) {
+        std::filesystem::create_directories(file.parent_path());
+        std::ofstream out(file, std::ios::binary);
+        out << expected;
+        if (!out) throw Error(file.string() + ": cannot write the model fingerprints");
+        return;
+    }
+    std::ostringstream stored;
+    stored << in.rdbuf();
+    if (stored.str() == expected) return;
+    throw Error(file.parent_path().string() + " holds results of another version of the model(s): stored\n" + stored.str() +
+                "now\n" + expected + "delete that directory to recompute, or run with --out DIR");
 }
 
 ModelTemplate::~ModelTemplate() = default;

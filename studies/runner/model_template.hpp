@@ -40,6 +40,10 @@ public:
     /// file leaves out an optional key that has no default.
     double base_value(const ModelKey& key) const;
 
+    /// A fingerprint of the model file's text (FNV-1a, 16 hex digits): stored results computed
+    /// with another text are not reused.
+    const std::string& fingerprint() const { return fingerprint_; }
+
     /// The study with these keys set (SI values), validated; its messages name `label` as the file.
     StudyFile with(const std::vector<std::pair<ModelKey, double>>& values, const std::string& label) const;
 
@@ -48,6 +52,13 @@ private:
     std::filesystem::path file_;
     StudyFile base_;
     std::unique_ptr<Document> doc_;
+    std::string fingerprint_;
 };
+
+/// Keeps results computed with one version of the models from being reused with another: writes
+/// `file` with one "name fingerprint" line per model when it is missing, and throws Error naming
+/// the model that changed when it differs (delete the result directory, or run with --out).
+void check_model_fingerprints(const std::filesystem::path& file,
+                              const std::vector<std::pair<std::string, std::string>>& name_and_fingerprint);
 
 }  // namespace crushpad::studies

@@ -103,6 +103,10 @@ TEST(FeCrushCurves, TheThicknessFoundHoldsHicAtTheLimitAndARerunReusesEveryRun) 
     EXPECT_EQ(again.reused, r.runs);
     EXPECT_EQ(again.curves[0].points[0].x, c.points[0].x);
     EXPECT_EQ(again.curves[0].points[1].x, c.points[1].x);
+
+    // Runs of another version of a material's model are never reused.
+    write_text(dir / "foam.toml", foam_model("0.2 MPa") + "\n");
+    EXPECT_THROW(compute_fe_crush_curves(spec), Error);
 }
 
 TEST(FeCrushCurves, AMaterialThatCannotMeetTheLimitSaysSo) {

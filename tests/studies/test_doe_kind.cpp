@@ -166,6 +166,16 @@ TEST(DoeKind, ASmallSweepWritesCasesSurfacesAndReportAndResumes) {
     EXPECT_EQ(again["computed"], 0);
     EXPECT_EQ(again["reused"], 9);
     EXPECT_EQ(again["surfaces"][0]["predicted"], s["predicted"]);
+
+    // The cases of another version of the model are never reused: a rerun after an edit stops.
+    write_text(dir / "model.toml", std::string(model_text) + "\n");
+    ResultDir results(dir.path() / "out");
+    try {
+        study.kind->run(study, results, [](double, std::string_view) {});
+        ADD_FAILURE() << "reused the cases of another model";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("another version of the model"), std::string::npos) << e.what();
+    }
 }
 
 void expect_refused(const std::string& text, const std::vector<std::string>& parts) {

@@ -12,25 +12,6 @@ namespace {
 // As in solver.cpp: below this many elements the loop runs on one thread (forking costs more).
 constexpr std::ptrdiff_t parallel_threshold = 2048;
 
-// Jaumann rate at one point: sigma += (W sigma - sigma W) dt with the spin W of l.
-void jaumann_rotate(const double l[3][3], double dt, double s[6]) {
-    const double w01 = 0.5 * (l[0][1] - l[1][0]);
-    const double w12 = 0.5 * (l[1][2] - l[2][1]);
-    const double w20 = 0.5 * (l[2][0] - l[0][2]);
-    const double w[3][3] = {{0, w01, -w20}, {-w01, 0, w12}, {w20, -w12, 0}};
-    const double sm[3][3] = {{s[0], s[3], s[5]}, {s[3], s[1], s[4]}, {s[5], s[4], s[2]}};
-    double ws[3][3];
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-            ws[i][j] = w[i][0] * sm[0][j] + w[i][1] * sm[1][j] + w[i][2] * sm[2][j];
-    s[0] += dt * 2.0 * ws[0][0];
-    s[1] += dt * 2.0 * ws[1][1];
-    s[2] += dt * 2.0 * ws[2][2];
-    s[3] += dt * (ws[0][1] + ws[1][0]);
-    s[4] += dt * (ws[1][2] + ws[2][1]);
-    s[5] += dt * (ws[0][2] + ws[2][0]);
-}
-
 }  // namespace
 
 double selective_reduced_volume(const double x[8], const double y[8], const double z[8]) {
@@ -101,7 +82,7 @@ void selective_reduced_element_forces(const SolverControls& controls,
             double* sg = s[g];
             sg[0] = pt.sxx[p]; sg[1] = pt.syy[p]; sg[2] = pt.szz[p];
             sg[3] = pt.sxy[p]; sg[4] = pt.syz[p]; sg[5] = pt.szx[p];
-            jaumann_rotate(l, dt_strain, sg);
+            hex8::jaumann_rotate(l, dt_strain, sg);
             const double s_old[6] = {sg[0], sg[1], sg[2], sg[3], sg[4], sg[5]};
             double de[6];
             for (int k = 0; k < 6; ++k) de[k] = d[k] * dt_strain;

@@ -152,4 +152,25 @@ inline void stress_forces(const double s[6], double qv, double volume, const dou
     }
 }
 
+/// Jaumann rate: the stress (Voigt xx yy zz xy yz zx) rotated by the spin W of the velocity
+/// gradient l over dt, sigma += (W sigma - sigma W) dt.
+inline void jaumann_rotate(const double l[3][3], double dt, double s[6]) {
+    const double w01 = 0.5 * (l[0][1] - l[1][0]);
+    const double w12 = 0.5 * (l[1][2] - l[2][1]);
+    const double w20 = 0.5 * (l[2][0] - l[0][2]);
+    const double w[3][3] = {{0, w01, -w20}, {-w01, 0, w12}, {w20, -w12, 0}};
+    const double sm[3][3] = {{s[0], s[3], s[5]}, {s[3], s[1], s[4]}, {s[5], s[4], s[2]}};
+    double ws[3][3];
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            ws[i][j] = w[i][0] * sm[0][j] + w[i][1] * sm[1][j] + w[i][2] * sm[2][j];
+    s[0] += dt * 2.0 * ws[0][0];
+    s[1] += dt * 2.0 * ws[1][1];
+    s[2] += dt * 2.0 * ws[2][2];
+    s[3] += dt * (ws[0][1] + ws[1][0]);
+    s[4] += dt * (ws[1][2] + ws[2][1]);
+    s[5] += dt * (ws[0][2] + ws[2][0]);
+}
+
+
 }  // namespace crushpad::fe::hex8

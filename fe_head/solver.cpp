@@ -288,26 +288,9 @@ void Solver::compute_element_forces(double dt_strain) {
         hex8::velocity_gradient(vx, vy, vz, b, l);
         const double d[6] = {l[0][0], l[1][1], l[2][2], 0.5 * (l[0][1] + l[1][0]),
                              0.5 * (l[1][2] + l[2][1]), 0.5 * (l[2][0] + l[0][2])};
-        const double w01 = 0.5 * (l[0][1] - l[1][0]);
-        const double w12 = 0.5 * (l[1][2] - l[2][1]);
-        const double w20 = 0.5 * (l[2][0] - l[0][2]);
-
-        // Jaumann rate: rotate the committed stress by W dt, sigma += (W sigma - sigma W) dt.
+        // Jaumann rate: rotate the committed stress by W dt.
         double s[6] = {el.sxx[e], el.syy[e], el.szz[e], el.sxy[e], el.syz[e], el.szx[e]};
-        {
-            const double w[3][3] = {{0, w01, -w20}, {-w01, 0, w12}, {w20, -w12, 0}};
-            const double sm[3][3] = {{s[0], s[3], s[5]}, {s[3], s[1], s[4]}, {s[5], s[4], s[2]}};
-            double ws[3][3];
-            for (int i = 0; i < 3; ++i)
-                for (int j = 0; j < 3; ++j)
-                    ws[i][j] = w[i][0] * sm[0][j] + w[i][1] * sm[1][j] + w[i][2] * sm[2][j];
-            s[0] += dt_strain * 2.0 * ws[0][0];
-            s[1] += dt_strain * 2.0 * ws[1][1];
-            s[2] += dt_strain * 2.0 * ws[2][2];
-            s[3] += dt_strain * (ws[0][1] + ws[1][0]);
-            s[4] += dt_strain * (ws[1][2] + ws[2][1]);
-            s[5] += dt_strain * (ws[0][2] + ws[2][0]);
-        }
+        hex8::jaumann_rotate(l, dt_strain, s);
         const double s_old[6] = {s[0], s[1], s[2], s[3], s[4], s[5]};
         double de[6];
         for (int k = 0; k < 6; ++k) de[k] = d[k] * dt_strain;

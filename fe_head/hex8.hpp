@@ -28,20 +28,19 @@ inline constexpr int faces[6][4] = {
     {0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7},
 };
 
-/// Gradient operator at the element centre: b[i][I] = dN_I/dx_i (1/m), and the volume
-/// 8 det J(0) (exact for parallelepipeds). The centre gradient reproduces every linear field
-/// exactly on any shape (sum_I b_iI x_jI = delta_ij), which is what the patch test checks.
-/// Returns det J(0); the caller treats <= 0 as an inverted element.
-inline double centre_gradient(const double x[8], const double y[8], const double z[8],
-                              double b[3][8], double& volume) {
+/// Gradient operator b[i][I] = dN_I/dx_i at a point with natural derivatives dn[a][I]; returns
+/// det J there (the caller treats <= 0 as inverted; b is then not to be used).
+inline double point_gradient(const double dn[3][8], const double x[8], const double y[8],
+                             const double z[8], double b[3][8]) {
     double j[3][3] = {};  // j[i][a] = d x_i / d xi_a
     for (int n = 0; n < 8; ++n) {
-        const double g0 = 0.125 * xi[n], g1 = 0.125 * eta[n], g2 = 0.125 * zeta[n];
-        j[0][0] += g0 * x[n]; j[0][1] += g1 * x[n]; j[0][2] += g2 * x[n];
-        j[1][0] += g0 * y[n]; j[1][1] += g1 * y[n]; j[1][2] += g2 * y[n];
-        j[2][0] += g0 * z[n]; j[2][1] += g1 * z[n]; j[2][2] += g2 * z[n];
+        for (int a = 0; a < 3; ++a) {
+            j[0][a] += dn[a][n] * x[n];
+            j[1][a] += dn[a][n] * y[n];
+            j[2][a] += dn[a][n] * z[n];
+        }
     }
-    // Cofactors: inv(J) = cof(J)^T / det.
+    // inv(J)_{a i} = cof(J)_{i a} / det.
     const double c00 = j[1][1] * j[2][2] - j[1][2] * j[2][1];
     const double c01 = j[1][2] * j[2][0] - j[1][0] * j[2][2];
     const double c02 = j[1][0] * j[2][1] - j[1][1] * j[2][0];
@@ -52,16 +51,39 @@ inline double centre_gradient(const double x[8], const double y[8], const double
     const double c21 = j[0][2] * j[1][0] - j[0][0] * j[1][2];
     const double c22 = j[0][0] * j[1][1] - j[0][1] * j[1][0];
     const double det = j[0][0] * c00 + j[0][1] * c01 + j[0][2] * c02;
-    volume = 8.0 * det;
     const double inv = 1.0 / det;
-    // dN/dx_i = sum_a (J^-1)_{a i} dN/dxi_a and (J^-1)_{a i} = c_{i a} / det.
     for (int n = 0; n < 8; ++n) {
-        const double g0 = 0.125 * xi[n] * inv, g1 = 0.125 * eta[n] * inv,
-                     g2 = 0.125 * zeta[n] * inv;
+        const double g0 = dn[0][n] * inv, g1 = dn[1][n] * inv, g2 = dn[2][n] * inv;
         b[0][n] = c00 * g0 + c01 * g1 + c02 * g2;
         b[1][n] = c10 * g0 + c11 * g1 + c12 * g2;
         b[2][n] = c20 * g0 + c21 * g1 + c22 * g2;
     }
+    return det;
+}
+
+/// Natural derivatives dN_I/dxi_a at the element centre: dn[a][I] = xi_a(I) / 8.
+struct CentreDerivatives {
+    double d[3][8];
+};
+constexpr CentreDerivatives centre_derivatives() {
+    CentreDerivatives t{};
+    for (int n = 0; n < 8; ++n) {
+        t.d[0][n] = 0.125 * xi[n];
+        t.d[1][n] = 0.125 * eta[n];
+        t.d[2][n] = 0.125 * zeta[n];
+    }
+    return t;
+}
+inline constexpr CentreDerivatives centre_natural = centre_derivatives();
+
+/// Gradient operator at the element centre: b[i][I] = dN_I/dx_i (1/m), and the volume
+/// 8 det J(0) (exact for parallelepipeds). The centre gradient reproduces every linear field
+/// exactly on any shape (sum_I b_iI x_jI = delta_ij), which is what the patch test checks.
+/// Returns det J(0); the caller treats <= 0 as an inverted element.
+inline double centre_gradient(const double x[8], const double y[8], const double z[8],
+                              double b[3][8], double& volume) {
+    const double det = point_gradient(centre_natural.d, x, y, z, b);
+    volume = 8.0 * det;
     return det;
 }
 

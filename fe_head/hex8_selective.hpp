@@ -41,39 +41,6 @@ constexpr NaturalDerivatives natural_derivatives() {
 
 inline constexpr NaturalDerivatives natural = natural_derivatives();
 
-/// Gradient operator b[i][I] = dN_I/dx_i at a point with natural derivatives dn[a][I]; returns
-/// det J there (the caller treats <= 0 as inverted; b is then not to be used).
-inline double point_gradient(const double dn[3][8], const double x[8], const double y[8],
-                             const double z[8], double b[3][8]) {
-    double j[3][3] = {};  // j[i][a] = d x_i / d xi_a
-    for (int n = 0; n < 8; ++n) {
-        for (int a = 0; a < 3; ++a) {
-            j[0][a] += dn[a][n] * x[n];
-            j[1][a] += dn[a][n] * y[n];
-            j[2][a] += dn[a][n] * z[n];
-        }
-    }
-    // inv(J)_{a i} = cof(J)_{i a} / det.
-    const double c00 = j[1][1] * j[2][2] - j[1][2] * j[2][1];
-    const double c01 = j[1][2] * j[2][0] - j[1][0] * j[2][2];
-    const double c02 = j[1][0] * j[2][1] - j[1][1] * j[2][0];
-    const double c10 = j[0][2] * j[2][1] - j[0][1] * j[2][2];
-    const double c11 = j[0][0] * j[2][2] - j[0][2] * j[2][0];
-    const double c12 = j[0][1] * j[2][0] - j[0][0] * j[2][1];
-    const double c20 = j[0][1] * j[1][2] - j[0][2] * j[1][1];
-    const double c21 = j[0][2] * j[1][0] - j[0][0] * j[1][2];
-    const double c22 = j[0][0] * j[1][1] - j[0][1] * j[1][0];
-    const double det = j[0][0] * c00 + j[0][1] * c01 + j[0][2] * c02;
-    const double inv = 1.0 / det;
-    for (int n = 0; n < 8; ++n) {
-        const double g0 = dn[0][n] * inv, g1 = dn[1][n] * inv, g2 = dn[2][n] * inv;
-        b[0][n] = c00 * g0 + c01 * g1 + c02 * g2;
-        b[1][n] = c10 * g0 + c11 * g1 + c12 * g2;
-        b[2][n] = c20 * g0 + c21 * g1 + c22 * g2;
-    }
-    return det;
-}
-
 /// Gradients b[g] and integration weights w[g] = det J(g) (the Gauss weights are 1) at the 8
 /// points; the weights sum to the exact volume of the trilinear element. Returns the smallest
 /// det J, or 0 when some det J is <= 0 or NaN: the element is inverted at that point.
@@ -82,7 +49,7 @@ inline double gauss_gradients(const double x[8], const double y[8], const double
     bool valid = true;
     double lowest = 0.0;
     for (int g = 0; g < points; ++g) {
-        w[g] = point_gradient(natural.d[g], x, y, z, b[g]);
+        w[g] = hex8::point_gradient(natural.d[g], x, y, z, b[g]);
         valid = valid && w[g] > 0.0;
         lowest = (g == 0 || w[g] < lowest) ? w[g] : lowest;
     }

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "occupant/cholesky.hpp"
 #include "occupant/dummy.hpp"
 #include "core/parameter_set.hpp"
 #include "occupant/sled_spec.hpp"
@@ -38,6 +39,39 @@ enum Dof : int {
 inline constexpr std::array<int, segment_count> segment_parent = {-1, 0, 1, 2, 3, 2, 5, 0, 7, 8};
 inline constexpr std::array<int, segment_count> segment_rotation_dof = {
     PelvisAngle, LumbarBend, LumbarThoracic, NeckLower, HeadNeck, Shoulder, Elbow, Hip, Knee, Ankle};
+
+/// The coordinates as a tree (parent coordinate of each, -1 at the root): the pelvis
+/// translations and rotation carry every segment, the lumbar translations carry the lumbar
+/// subtree (segments 1-6) beneath the pelvis rotation, and each other rotation's parent is its
+/// parent segment's rotation. A coordinate moves a subset of the segments its parent moves, and
+/// two coordinates off one another's path move no segment in common, so the mass matrix has
+/// M(i, j) != 0 (i > j) only where j is an ancestor of i: the pattern tree_cholesky_solve needs.
+inline constexpr std::array<int, dof_count> dof_parent = {
+    -1, PelvisX, PelvisZ, PelvisAngle, LumbarAxial, LumbarShear, LumbarBend,
+    LumbarThoracic, NeckLower, LumbarThoracic, Shoulder, PelvisAngle, Hip, Knee};
+
+namespace detail {
+// True when coordinate a is coordinate d or one of its ancestors in dof_parent.
+constexpr bool dof_on_path(int a, int d) {
+    for (int j = d; j >= 0; j = dof_parent[static_cast<std::size_t>(j)])
+        if (j == a) return true;
+    return false;
+}
+// Every segment's rotation coordinate has its parent segment's rotation on its path, and the
+// lumbar subtree's has the lumbar translations: the tree of dof_parent is the model's.
+constexpr bool dof_tree_matches_segments() {
+    for (std::size_t s = 1; s < segment_parent.size(); ++s) {
+        const int dof = segment_rotation_dof[s];
+        const int up = segment_rotation_dof[static_cast<std::size_t>(segment_parent[s])];
+        if (!dof_on_path(up, dof) || dof_parent[static_cast<std::size_t>(dof)] >= dof) return false;
+    }
+    return dof_on_path(PelvisZ, PelvisAngle) && dof_on_path(LumbarAxial, LumbarBend) &&
+           dof_on_path(LumbarShear, LumbarBend) && !dof_on_path(LumbarAxial, Hip);
+}
+}  // namespace detail
+static_assert(detail::dof_tree_matches_segments(), "dof_parent must be the coordinate tree of the segments");
+/// dof_parent's ancestor lists, for the mass-matrix solve.
+inline constexpr TreePaths<dof_count> dof_paths{dof_parent};
 
 /// Joint i of joint_names() drives segment i+1's rotation; flexion is +1 or -1 times the
 /// coordinate (spine and neck flex clockwise seen from the right, limbs counter-clockwise,

@@ -4,7 +4,7 @@
 // translates with the sled without rotating: every body feels gravity (lab frame, turned by the
 // pitch) minus the seat frame's acceleration. derivative() assembles M(q) from the body
 // Jacobians, the generalized forces (gravity and pulse, velocity-product terms, joints, lumbar
-// bushing or column, contacts, belts) and solves M qddot = Q by Cholesky.
+// bushing or column, contacts, belts) and solves M qddot = Q by the tree's LTL factorization.
 //
 // History (maximum penetration or strain, for the unloading branches) is committed after each
 // accepted step, never inside a stage, so a step's stages all see the same law. While settling
@@ -30,6 +30,7 @@
 
 #include <Eigen/Dense>
 
+#include "core/assert.hpp"
 #include "core/error.hpp"
 #include "occupant/cholesky.hpp"
 #include "occupant/definition.hpp"
@@ -117,8 +118,8 @@ public:
                               Vec2<T>(T(e.anchor[0]), T(e.anchor[1]))).norm();
             const T* bp = p_ + e.param;
             // Strain at which the scaled webbing carries the pretension.
-            const T pre_strain = e.webbing.inverse(T(bp[2] / bp[0]));
-            rest_length_[b] = (length + bp[1]) / (T(1.0) + pre_strain);
+            const T pre_strain = e.webbing.inverse(T(quotient(bp[2], bp[0])));
+            rest_length_[b] = quotient(T(length + bp[1]), T(T(1.0) + pre_strain));
             belt_max_[b] = T(0.0);
         }
         belts_fastened_ = true;
@@ -231,10 +232,16 @@ private:
 
         Eigen::Matrix<T, dof_count, 1> rhs;
         for (int j = 0; j < dof_count; ++j) rhs[j] = Q[static_cast<std::size_t>(j)];
-        if (settling_) {
-            Eigen::Matrix<T, dof_count, 1> v;
-            for (int j = 0; j < dof_count; ++j) v[j] = qd[j];
-            rhs -= T(settling_damping) * (M.template selfadjointView<Eigen::Lower>() * v);
+        if (settling_) {  // rhs -= c M qd, from M's tree pattern (in one order for double and Jet)
+            Eigen::Matrix<T, dof_count, 1> mv;
+            for (int i = 0; i < dof_count; ++i) mv[i] = M(i, i) * qd[i];
+            for (int i = 0; i < dof_count; ++i)
+                for (int a = 0; a < dof_paths.depth[static_cast<std::size_t>(i)]; ++a) {
+                    const int j = dof_paths.ancestor[static_cast<std::size_t>(i * dof_count + a)];
+                    mv[i] += M(i, j) * qd[j];
+                    mv[j] += M(i, j) * qd[i];
+                }
+            for (int i = 0; i < dof_count; ++i) rhs[i] -= T(settling_damping) * mv[i];
         }
         for (int j = 0; j < dof_count; ++j)
             if (locked_[static_cast<std::size_t>(j)]) {
@@ -243,7 +250,7 @@ private:
                 M(j, j) = T(1.0);
                 rhs[j] = T(0.0);
             }
-        const Eigen::Matrix<T, dof_count, 1> qdd = cholesky_solve<T, dof_count>(M, rhs);
+                const Eigen::Matrix<T, dof_count, 1> qdd = tree_cholesky_solve<T, dof_count, dof_paths>(M, rhs);
         for (int j = 0; j < dof_count; ++j) {
             dy[static_cast<std::size_t>(j)] = qd[j];
             dy[static_cast<std::size_t>(j + dof_count)] = qdd[j];
@@ -315,11 +322,14 @@ private:
             idx[n] = LumbarShear; col[n] = k.lumbar_shear; rot[n++] = 0.0;
         }
         const double mass = m_.mass[u], inertia = m_.inertia[u];
-        // Lower triangle only (the Cholesky factorization reads no other part).
+        // Lower triangle only (the factorization reads no other part), each pair of the segment's
+        // coordinates once; the pairs all lie on one path of dof_parent (tree_cholesky_solve).
         for (int a = 0; a < n; ++a)
-            for (int b = 0; b < n; ++b)
-                if (idx[a] >= idx[b])
-                    M(idx[a], idx[b]) += mass * col[a].dot(col[b]) + inertia * rot[a] * rot[b];
+            for (int b = 0; b <= a; ++b) {
+                const int r = std::max(idx[a], idx[b]), c = std::min(idx[a], idx[b]);
+                CRUSHPAD_ASSERT(detail::dof_on_path(c, r));
+                M(r, c) += mass * col[a].dot(col[b]) + inertia * rot[a] * rot[b];
+            }
         // Gravity and pulse, less the velocity-product (bias) acceleration of the centre of mass.
         const Vec2<T> bias = k.point_acceleration(i, m_.com[u]);
         const Vec2<T> f = mass * (Vec2<T>(T(body_force.x()), T(body_force.y())) - bias);
@@ -400,7 +410,7 @@ private:
             Vec2<T> p, n, v;
             total += contact_normal_force(k, c, p, n, v);
         }
-        return total > load ? T(load / total) : T(1.0);
+        return total > load ? T(quotient(load, total)) : T(1.0);
     }
 
     // The stroke after an accepted step: where the pan contacts' spring forces (at their loading
@@ -440,7 +450,7 @@ private:
         }
         const double h = 1e-7;
         const T at(hi), slope = (spring(T(hi - h)) - spring(at)) / h;  // -d spring / d stroke
-        stroke_ = slope > 0.0 ? T(at + (spring(at) - load) / slope) : at;
+        stroke_ = slope > 0.0 ? T(at + quotient(T(spring(at) - load), slope)) : at;
         if (stroke_ > limit) stroke_ = limit;
     }
 
@@ -459,7 +469,7 @@ private:
             if (pan < 1.0 && sc.pan) fn *= pan;
             const T* cp = p_ + sc.param;
             const Vec2<T> tg(-n.y(), n.x());
-            const Vec2<T> f = fn * n - cp[2] * fn * tanh(tg.dot(v) / slip_rate) * tg;
+            const Vec2<T> f = fn * n - cp[2] * fn * tanh(quotient(T(tg.dot(v)), slip_rate)) * tg;
             add_point_force(k, sc.segment, p, f, Q.data());
             external[static_cast<std::size_t>(sc.segment)] += f;
             if (loads) loads->contact_force[c] = fn;
@@ -472,7 +482,7 @@ private:
             head_leg(m_, k, hl, head, axis, d);
             if (!(d > 0.0)) continue;
             const T* cp = p_ + hl.param;
-            const Vec2<T> n = (head - axis).normalized();
+            const Vec2<T> n = unit(Vec2<T>(head - axis));
             const T rate = -n.dot(k.point_velocity(Head, head) - k.point_velocity(hl.leg, axis));
             const T dmax = (!settling_ && head_leg_max_[c] > d) ? head_leg_max_[c] : d;
             const T fn = hysteretic_force(hl.law, cp[0], cp[2], d, dmax) + cp[1] * rate;
@@ -488,7 +498,7 @@ private:
     T belt_strain(const Kinematics<T>& k, std::size_t b) const {
         const BeltElement& e = m_.belts[b];
         const T length = (k.point(e.segment, e.point) - Vec2<T>(T(e.anchor[0]), T(e.anchor[1]))).norm();
-        return (length - rest_length_[b]) / rest_length_[b];
+        return quotient(T(length - rest_length_[b]), rest_length_[b]);
     }
 
     void add_belts(const Kinematics<T>& k, std::array<T, dof_count>& Q,
@@ -500,10 +510,10 @@ private:
             const Vec2<T> p = k.point(e.segment, e.point);
             const Vec2<T> span = p - Vec2<T>(T(e.anchor[0]), T(e.anchor[1]));
             const T length = span.norm();
-            const T strain = (length - rest_length_[b]) / rest_length_[b];
+            const T strain = quotient(T(length - rest_length_[b]), rest_length_[b]);
             if (!(strain > 0.0)) continue;
             const T* bp = p_ + e.param;
-            const Vec2<T> dir = span / length;
+            const Vec2<T> dir = span * quotient(T(1.0), length);
             const T rate = dir.dot(k.point_velocity(e.segment, p));
             const T smax = belt_max_[b] > strain ? belt_max_[b] : strain;
             T tension = hysteretic_force(e.webbing, bp[0], bp[4], strain, smax) + bp[3] * rate;

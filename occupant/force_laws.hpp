@@ -23,7 +23,7 @@ T joint_torque(const T* p, const std::array<std::size_t, 10>& ix, const T& x, co
     constexpr double friction_rate = 0.5;
     const bool flexed = x > 0.0;
     T tau = -(flexed ? p[ix[0]] : p[ix[1]]) * x - p[ix[2]] * x * x * x -
-            (flexed ? p[ix[3]] : p[ix[4]]) * xd - p[ix[5]] * tanh(xd / friction_rate);
+            (flexed ? p[ix[3]] : p[ix[4]]) * xd - p[ix[5]] * tanh(quotient(xd, friction_rate));
     if (x > p[ix[6]]) tau -= p[ix[8]] * (x - p[ix[6]]) + p[ix[9]] * xd;
     if (x < -p[ix[7]]) tau -= p[ix[8]] * (x + p[ix[7]]) + p[ix[9]] * xd;
     return tau;
@@ -41,7 +41,7 @@ T hysteretic_force(const Table& law, const T& scale, const T& unload_set, const 
     if (!(d > d_set)) return T(0.0);
     // Never above the loading curve: for a stiffening law the straight unloading line would
     // return more energy than loading stored.
-    const T line = scale * law(d_max) * (d - d_set) / (d_max - d_set);
+    const T line = quotient(T(scale * law(d_max) * (d - d_set)), T(d_max - d_set));
     const T loading = scale * law(d);
     return line < loading ? line : loading;
 }
@@ -69,7 +69,7 @@ void ellipse_line(const ModelDefinition& m, const Kinematics<T>& k, const Surfac
     const T an_z = b * b * nl_z;
     const Vec2<T> an(cp * an_x - sp * an_z, sp * an_x + cp * an_z);
     const T h = sqrt(n.x() * an.x() + n.y() * an.y());
-    deepest = center - an / h;
+    deepest = center - an * quotient(T(1.0), h);
     const Vec2<T> p0(T(c.p0[0]), T(c.p0[1]));
     const Vec2<T> rel = deepest - p0;
     along = c.tangent[0] * rel.x() + c.tangent[1] * rel.y();
@@ -82,7 +82,7 @@ void ellipse_line(const ModelDefinition& m, const Kinematics<T>& k, const Surfac
     along = along < 0.0 ? T(0.0) : T(c.length);
     const Vec2<T> edge = p0 + along * Vec2<T>(T(c.tangent[0]), T(c.tangent[1]));
     const Vec2<T> d = edge - center;
-    const T u = (cp * d.x() + sp * d.y()) / a, v = (-sp * d.x() + cp * d.y()) / b;
+    const T u = quotient(T(cp * d.x() + sp * d.y()), a), v = quotient(T(-sp * d.x() + cp * d.y()), b);
     const T r2 = u * u + v * v;
     if (!(r2 < 1.0) || !(r2 > 1e-12)) {
         penetration = T(-1.0);
@@ -90,10 +90,9 @@ void ellipse_line(const ModelDefinition& m, const Kinematics<T>& k, const Surfac
     }
     const T r = sqrt(r2);
     // Outward ellipse normal at the edge's direction (gradient of (u, v) in world axes).
-    const T gx = u / a, gz = v / b;
-    Vec2<T> g(cp * gx - sp * gz, sp * gx + cp * gz);
-    g.normalize();
-    const T radius = sqrt(d.squaredNorm()) / r;  // centre to the ellipse along the edge direction
+    const T gx = quotient(u, a), gz = quotient(v, b);
+    const Vec2<T> g = unit(Vec2<T>(cp * gx - sp * gz, sp * gx + cp * gz));
+    const T radius = quotient(T(sqrt(d.squaredNorm())), r);  // centre to the ellipse along the edge direction
     penetration = (T(1.0) - r) * radius;
     deepest = edge;
     if (normal) *normal = -g;  // pushes the segment away from the edge
@@ -108,7 +107,7 @@ void head_leg(const ModelDefinition& m, const Kinematics<T>& k, const HeadLegCon
     const Vec2<T>& a = k.origin[static_cast<std::size_t>(c.leg)];
     const Vec2<T>& b = k.origin[static_cast<std::size_t>(c.leg + 1)];
     const Vec2<T> ab = b - a;
-    T s = (head - a).dot(ab) / ab.dot(ab);
+    T s = quotient(T((head - a).dot(ab)), T(ab.dot(ab)));
     if (s < 0.0) s = T(0.0);
     if (s > 1.0) s = T(1.0);
     on_axis = a + s * ab;

@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 
 #include "occupant/definition.hpp"
+#include "occupant/jet_arithmetic.hpp"
 
 namespace crushpad::occupant {
 

@@ -7,18 +7,14 @@
 #include <cstddef>
 #include <vector>
 
+#include "occupant/jet_arithmetic.hpp"
+
 namespace crushpad::occupant {
 
 namespace lumbar_detail {
 
-inline double value_of(double x) { return x; }
-template <class J>
-auto value_of(const J& j) -> decltype(double(j.a)) { return j.a; }
-
-/// a / b as ceres::Jet computes it (a times the reciprocal of b), so that a Jet's value part is
-/// the double computation bit for bit; b may be a double.
-template <class S, class D>
-S quotient(const S& a, const D& b) { return a * (D(1.0) / b); }
+using occupant::quotient;  // occupant/jet_arithmetic.hpp
+using occupant::value_of;
 
 /// 3x3 blocks, row-major.
 template <class S> using Block = std::array<S, 9>;

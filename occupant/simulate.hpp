@@ -98,7 +98,7 @@ RawSample<T> sample_of(const ModelDefinition& m, double t, const State<T>& y, co
         const Vec2<T> body(T(g.x()) - frame.x(), T(g.y()) - frame.y());
         reaction += m.mass[u] * (k.point_acceleration(i, m.com[u]) - body) - loads.external[u];
     }
-    const Vec2<T> thigh = (k.origin[LowerLeg] - k.origin[UpperLeg]).normalized();
+    const Vec2<T> thigh = unit(Vec2<T>(k.origin[LowerLeg] - k.origin[UpperLeg]));
     s.femur = 0.5 * reaction.dot(thigh);
     s.head_position = k.point(Head, m.com[Head]);
     s.head_neck_angle = (k.angle[Head] - k.angle[UpperTorso]) - (m.posture[Head] - m.posture[UpperTorso]);

@@ -29,6 +29,13 @@ core::ParameterTable<SledSetup> make_sled_parameters() {
     core::ParameterTable<SledSetup> t;
     t.choice("occupant.data_set", "hybrid2_50th, child_3yo, or an occupant data file (TOML) relative to the study", {},
              [](S& s, const std::string& v) { s.data_set = v; }, [](const S& s) { return s.data_set; });
+    t.number("occupant.pelvis_flesh_scale",
+             "multiplies the pelvis flesh's force-penetration law of the data set (seat pan, seat back and bulkhead "
+             "contacts, before the series combination with a cushion); for calibrating the child's pelvis flesh, an "
+             "estimate with no published source",
+             [](S& s, double v) { s.pelvis_flesh_scale = v; }, [](const S& s) { return s.pelvis_flesh_scale; })
+        .above(0.0)
+        .at_most(100.0);
     t.choice("lumbar.model",
              "lumbar spine: bushing (3-dof spring-damper with bending joints) or flexible (the Hybrid II rubber "
              "column of nonlinear beam elements with its cable, kineto-static, the thorax bolted to its top; "
@@ -176,14 +183,18 @@ std::filesystem::path relative(const SledSetup& s, const std::string& file) {
 }
 
 Dummy dummy_of(const SledSetup& s) {
+    Dummy d;
     try {
-        if (s.data_set == "hybrid2_50th" || s.data_set == "child_3yo") return load_builtin_dummy(s.data_set);
-        return load_dummy(relative(s, s.data_set));
+        d = s.data_set == "hybrid2_50th" || s.data_set == "child_3yo" ? load_builtin_dummy(s.data_set)
+                                                                        : load_dummy(relative(s, s.data_set));
     } catch (const core::ParameterError&) {
         throw;
     } catch (const Error& e) {
         refuse("occupant.data_set", e.what());
     }
+    if (s.pelvis_flesh_scale != 1.0)
+        for (double& f : d.segments[Pelvis].flesh.y) f *= s.pelvis_flesh_scale;
+    return d;
 }
 
 Cushion user_cushion(const SledSetup& s) {

@@ -19,6 +19,10 @@ struct SledSetup {
     /// hybrid2_50th, child_3yo, or an occupant data file (TOML), relative to base_directory
     /// [occupant.data_set]
     std::string data_set = "hybrid2_50th";
+    /// Multiplies the pelvis flesh's force-penetration law of the data set (every pelvis contact:
+    /// seat pan, seat back, bulkhead): for calibration of the [EST] child pelvis flesh, which
+    /// has no published source [occupant.pelvis_flesh_scale]
+    double pelvis_flesh_scale = 1.0;
     std::filesystem::path base_directory;  ///< where relative file names are read from (the study's folder)
     /// bushing or flexible: the lumbar spine model [lumbar.model]
     std::string lumbar_model = "bushing";

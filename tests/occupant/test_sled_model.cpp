@@ -139,3 +139,23 @@ TEST(SledModel, OnlyNamedModelParametersAreDifferentiable) {
 }
 
 }  // namespace
+
+TEST(SledModel, PelvisFleshScaleMultipliesThePelvisFleshOnly) {
+    occ::SledSetup s = short_19g();
+    s.data_set = "child_3yo";
+    const occ::SledSpec base = occ::sled_spec(s);
+    s.pelvis_flesh_scale = 2.5;
+    const occ::SledSpec scaled = occ::sled_spec(s);
+    const auto& f0 = base.dummy.segments[occ::Pelvis].flesh;
+    const auto& f1 = scaled.dummy.segments[occ::Pelvis].flesh;
+    ASSERT_EQ(f0.y.size(), f1.y.size());
+    for (std::size_t i = 0; i < f0.y.size(); ++i) EXPECT_EQ(f1.y[i], 2.5 * f0.y[i]);
+    EXPECT_EQ(f1.x, f0.x);
+    EXPECT_EQ(scaled.dummy.segments[occ::Head].flesh.y, base.dummy.segments[occ::Head].flesh.y);
+    // As a model parameter (a setup key, so finite differences): it changes the seated response.
+    const occ::SledModel m(short_19g(), "19 g");
+    EXPECT_EQ(m.base_value("occupant.pelvis_flesh_scale"), 1.0);
+    core::ParameterPoint p;
+    p.numbers = {{"occupant.pelvis_flesh_scale", 0.0}};
+    EXPECT_THROW(m.check(p), core::ParameterError);
+}

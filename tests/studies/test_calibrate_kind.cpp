@@ -110,7 +110,12 @@ void expect_refused(const TempDir& dir, const std::string& text, const std::vect
 TEST(CalibrateKind, FitsTheTruthWritesItsResultsAndASledStudyLoadsTheParameterFile) {
     TempDir dir;
     const Fixture f = write_model_and_test(dir);
-    testing::write_text(dir / "c.toml", calibrate_study(f, "", "", "[[fits]]\nname = \"a\"\nfit = [\"t19\"]\n"));
+    // A second parameter that fit "a" leaves out ([[fits]].parameters) and fit "b" fits: "a" does
+    // not fit it, and the report's table says so.
+    testing::write_text(dir / "c.toml",
+                        calibrate_study(f, "[[parameters]]\nkey = \"lumbar.axial_damping\"\nmin = \"100 N s/m\"\nmax = \"1e5 N s/m\"\n", "",
+                                        "[[fits]]\nname = \"a\"\nfit = [\"t19\"]\nparameters = [\"lumbar.axial_stiffness\"]\n"
+                                        "[[fits]]\nname = \"b\"\nfit = [\"t19\"]\n"));
     const testing::CliResult r = testing::cli({"run", dir / "c.toml", "--out", dir / "out"});
     ASSERT_EQ(r.code, 0) << r.err;
     const std::filesystem::path out = dir.path() / "out";
@@ -119,6 +124,9 @@ TEST(CalibrateKind, FitsTheTruthWritesItsResultsAndASledStudyLoadsTheParameterFi
     const nlohmann::json s = nlohmann::json::parse(testing::read_text(out / "summary.json"));
     const nlohmann::json& fit = s.at("fits").at(0);
     EXPECT_EQ(fit.at("predict"), nlohmann::json::array({"p19"}));
+    ASSERT_EQ(fit.at("parameters").size(), 1u);
+    EXPECT_EQ(fit.at("parameters").at(0).at("name"), key);
+    EXPECT_EQ(s.at("fits").at(1).at("parameters").size(), 2u);
     const double value = fit.at("parameters").at(0).at("value").get<double>();
     EXPECT_NEAR(value / f.truth, 1.0, 1e-3);
     // The prediction (HIC of a test not fitted to, made at the truth) comes out right too.
@@ -126,7 +134,7 @@ TEST(CalibrateKind, FitsTheTruthWritesItsResultsAndASledStudyLoadsTheParameterFi
     EXPECT_NEAR(hic.at("calibrated_error").get<double>(), 0.0, 1e-3);
     const std::string report = testing::read_text(out / "report.md");
     for (const char* part : {"## Fit `a`", "Known values against the reported intervals", "beside other codes", "a_fit_t19_lumbar.png",
-                             "Prediction (tests not fitted to)"})
+                             "Prediction (tests not fitted to)", "| lumbar.axial_damping | N*s/m | 2000 | not fitted | "})
         EXPECT_NE(report.find(part), std::string::npos) << part;
 
     // A sled study with the calibrated file gets the calibrated value; its own [[parameters]] win.
@@ -160,6 +168,12 @@ TEST(CalibrateKind, BadInputIsRefusedAtTheFileLineAndKey) {
     expect_refused(dir, replaced("response = \"hic\"", "response = \"hicc\""), {"experiments[2].targets[1].response", "hicc"});
     expect_refused(dir, text + "[[fits]]\nname = \"a\"\nfit = [\"t20\"]\n", {"fits[1].fit", "t20", "experiments: p19, t19"});
     expect_refused(dir, text + "[[fits]]\nname = \"a\"\nfit = [\"t19\"]\npredict = [\"t19\"]\n", {"fits[1].predict", "t19"});
+    // A fit's own parameter list names [[parameters]] keys, each of which applies to a fitted test.
+    expect_refused(dir, text + "[[fits]]\nname = \"a\"\nfit = [\"t19\"]\nparameters = [\"lumbar.axial_stifness\"]\n",
+                   {"fits[1].parameters", "lumbar.axial_stifness", "did you mean 'lumbar.axial_stiffness'"});
+    expect_refused(dir, replaced("scale = \"log\"", "scale = \"log\"\nexperiments = [\"p19\"]") +
+                            "[[fits]]\nname = \"a\"\nfit = [\"t19\"]\nparameters = [\"lumbar.axial_stiffness\"]\n",
+                   {"fits[1].parameters", "applies to none of this fit's experiments (t19)"});
     expect_refused(dir, replaced("name = \"lumbar\"\n", "name = \"lumbar\"\nunit = \"g\"\n"), {"experiments[1].channels[1].unit"});
     expect_refused(dir, replaced("test_channel = \"lumbar\"", "test_channel = \"lumbar\"\ntest_unit = \"g\""),
                    {"experiments[1].channels[1].test_unit", "lbf"});

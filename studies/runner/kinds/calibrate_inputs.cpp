@@ -159,6 +159,10 @@ Schema fit_schema() {
                          "not fitted")
         .make_optional()
         .items(0, 16);
+    f.strings("parameters", "the [[parameters]] keys this fit fits; absent: every one that applies to a fitted "
+                            "experiment. The others are not part of this fit: its runs take the model's values")
+        .make_optional()
+        .items(1, 32);
     f.string("description", "one line for the report").default_text("");
     return f;
 }
@@ -303,7 +307,14 @@ calibrate::CalibrationSpec CalibrateInputs::spec(const CalibrateFit& f) const {
     calibrate::CalibrationSpec s;
     for (const std::string& n : f.fit) s.experiments.push_back(experiment(n).experiment);
     for (const std::string& n : f.predict) s.validation.push_back(experiment(n).experiment);
-    for (const CalibrateParameter& p : parameters) s.parameters.push_back(p.fit);
+    // The fit's parameters: those it lists (all when it lists none) that apply to a fitted test.
+    for (const CalibrateParameter& p : parameters) {
+        const bool listed = f.parameters.empty() ||
+                            std::find(f.parameters.begin(), f.parameters.end(), p.fit.key) != f.parameters.end();
+        bool applies = false;
+        for (const calibrate::Experiment& e : s.experiments) applies = applies || calibrate::applies_to(p.fit, e);
+        if (listed && applies) s.parameters.push_back(p.fit);
+    }
     s.problem = problem;
     s.fit = fit;
     s.covariance = covariance;
@@ -484,6 +495,28 @@ CalibrateInputs calibrate_inputs(const StudyFile& study) {
             } else {
                 for (const CalibrateExperiment& x : in.experiments)
                     if (std::find(f.fit.begin(), f.fit.end(), x.experiment.name) == f.fit.end()) f.predict.push_back(x.experiment.name);
+            }
+            if (item.has("parameters")) {
+                std::vector<std::string> keys;
+                for (const CalibrateParameter& p : in.parameters) keys.push_back(p.fit.key);
+                std::set<std::string> seen;
+                for (const std::string& k : item.strings("parameters")) {
+                    const auto p = std::find_if(in.parameters.begin(), in.parameters.end(),
+                                                [&](const CalibrateParameter& q) { return q.fit.key == k; });
+                    if (p == in.parameters.end()) {
+                        const std::string near = nearest(k, keys);
+                        throw item.error("parameters", "no [[parameters]] entry has key '" + k + "'" +
+                                                           (near.empty() ? "" : "; did you mean '" + near + "'?") +
+                                                           " (fitted parameters: " + list(keys) + ")");
+                    }
+                    if (!seen.insert(k).second) throw item.error("parameters", "'" + k + "' is listed twice");
+                    bool applies = false;
+                    for (const std::string& n : f.fit) applies = applies || calibrate::applies_to(p->fit, in.experiment(n).experiment);
+                    if (!applies)
+                        throw item.error("parameters", "'" + k + "' applies to none of this fit's experiments (" + list(f.fit) +
+                                                           "), so no data of the fit can set it");
+                    f.parameters.push_back(k);
+                }
             }
             in.fits.push_back(std::move(f));
         }

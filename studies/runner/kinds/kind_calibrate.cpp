@@ -161,17 +161,24 @@ std::string summary_tables(const CalibrateInputs& in, const std::vector<FitRun>&
     for (std::size_t i = 0; i < runs.size(); ++i) md += "---|";
     md += "\n";
     if (runs.empty()) return md;
-    for (std::size_t j = 0; j < runs.front().result.parameters.size(); ++j) {
-        const calibrate::ParameterEstimate& p0 = runs.front().result.parameters[j];
-        md += "| " + p0.name + " | " + p0.unit + " | " + num(p0.start) + " |";
+    // By key: a fit fits only its own parameters ([[fits]].parameters); the others are "not fitted".
+    for (const CalibrateParameter& in_p : in.parameters) {
+        const calibrate::ParameterEstimate* p0 = nullptr;
+        for (const FitRun& r : runs)
+            for (const calibrate::ParameterEstimate& e : r.result.parameters)
+                if (!p0 && e.name == in_p.fit.key) p0 = &e;
+        if (!p0) continue;
+        md += "| " + p0->name + " | " + p0->unit + " | " + num(p0->start) + " |";
         for (const FitRun& r : runs) {
-            if (j >= r.result.parameters.size()) {
-                md += " |";
+            const calibrate::ParameterEstimate* p = nullptr;
+            for (const calibrate::ParameterEstimate& e : r.result.parameters)
+                if (e.name == in_p.fit.key) p = &e;
+            if (!p) {
+                md += " not fitted |";
                 continue;
             }
-            const calibrate::ParameterEstimate& p = r.result.parameters[j];
-            md += std::string(" ") + num(p.value) + (p.at_bound ? " (at bound)" : "") + " +- " + num(p.standard_error) + " [" + num(p.lower) +
-                  ", " + num(p.upper) + "] |";
+            md += std::string(" ") + num(p->value) + (p->at_bound ? " (at bound)" : "") + " +- " + num(p->standard_error) + " [" +
+                  num(p->lower) + ", " + num(p->upper) + "] |";
         }
         md += "\n";
     }

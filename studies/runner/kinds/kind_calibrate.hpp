@@ -51,6 +51,9 @@ struct CalibrateExperiment {
 struct CalibrateFit {
     std::string name;
     std::vector<std::string> fit, predict;  ///< experiment names
+    /// The [[parameters]] keys this fit fits; empty: every one that applies to a fitted experiment.
+    /// The others are not part of the fit: its runs take the model's values for them.
+    std::vector<std::string> parameters;
     std::string description;
 };
 

@@ -367,19 +367,28 @@ mass_scaling_time_step = "3 us"
 
 // The bulkhead chain: the padding's head_impact run comes first, its force-crush curve is the
 // padded variant's head padding, the bare variant strikes the bulkhead through the head's flesh only.
+// Run as `crushpad run studies/strike.toml` runs it: the study in its own folder, the results in a
+// folder relative to the working directory (the curve must be found from the study's folder too).
 TEST(SledKind, ABulkheadPaddingComesFromAHeadImpactRunInTheSameStudy) {
     const testing::TempDir dir;
-    testing::write_text(dir.path() / "pad.toml", coarse_padding);
-    testing::write_text(dir.path() / "strike.toml",
+    std::filesystem::create_directories(dir.path() / "studies");
+    testing::write_text(dir.path() / "studies" / "pad.toml", coarse_padding);
+    testing::write_text(dir.path() / "studies" / "strike.toml",
                         header + "[pulse]\nfar = \"part25_b2\"\nyaw = \"0 deg\"\n[restraint]\nkind = \"lap_belt\"\n"
                                  "[bulkhead]\ndistance = \"30 in\"\n"
                                  "[simulation]\nduration = \"0.2 s\"\nstep = \"0.2 ms\"\noutput_interval = \"0.2 ms\"\n"
                                  "[[variants]]\nname = \"padded\"\nbulkhead.padding_study = \"pad.toml\"\n"
                                  "[[variants]]\nname = \"bare\"\nbulkhead.padding_study = \"none\"\n");
-    const StudyFile study = load_study(dir.path() / "strike.toml");
-    ResultDir results(dir.path() / "out");
+    const StudyFile study = load_study(dir.path() / "studies" / "strike.toml");
+    const std::filesystem::path cwd = std::filesystem::current_path();
+    std::filesystem::current_path(dir.path());
+    struct Back {
+        std::filesystem::path to;
+        ~Back() { std::filesystem::current_path(to); }
+    } back{cwd};
+    ResultDir results(std::filesystem::path("results") / "strike");
     study.kind->run(study, results, [](double, std::string_view) {});
-    const auto out = dir.path() / "out";
+    const auto out = dir.path() / "results" / "strike";
     EXPECT_TRUE(std::filesystem::exists(out / "padding_pad_force_crush.csv"));
     const nlohmann::json summary = nlohmann::json::parse(testing::read_text(out / "summary.json"));
     ASSERT_EQ(summary["padding_runs"].size(), 1u);

@@ -217,7 +217,9 @@ std::map<std::filesystem::path, PaddingRun> run_padding_studies(SledInputs& inpu
             results.write_csv(pad.csv, force_crush_table(pad.result));
             it = runs.emplace(*v.padding_study, std::move(pad)).first;
         }
-        v.setup.bulkhead_padding = (results.directory() / it->second.csv).string();
+        // Absolute: a relative bulkhead.padding is read from the study's folder, and the results
+        // directory is relative to where crushpad runs (results/<study> by default).
+        v.setup.bulkhead_padding = std::filesystem::absolute(results.directory() / it->second.csv).string();
         try {
             v.spec = occupant::sled_spec(v.setup);
         } catch (const core::ParameterError& e) {

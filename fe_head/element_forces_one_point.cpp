@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "fe_head/hex8.hpp"
+#include "fe_head/stable_step.hpp"
 
 namespace crushpad::fe {
 
@@ -39,18 +40,25 @@ ElementLoopSummary one_point_element_forces(const SolverControls& controls,
 
         const double lch = vol / std::sqrt(hex8::max_face_area_squared(x, y, z));
         const double trd = d[0] + d[1] + d[2];
-        const ElementStep st = viscosity_and_step(step, lch, modulus, rho, rho * vol, trd, added_mass_of(el, e));
+        double gamma[4][8], qdot[4][3];
+        hex8::hourglass_shape_vectors(x, y, z, b, gamma);
+        const double gns = hex8::gradient_norm_squared(b);
+        double gamma_sq = 0.0;  // sum_a |gamma_a|^2, for the springs' share of the frequency bound
+        for (int a = 0; a < 4; ++a)
+            for (int n = 0; n < 8; ++n) gamma_sq += gamma[a][n] * gamma[a][n];
+        const double ls = stable_length(modulus, (modulus - 2.0 * m.mu) * gns,
+                                        2.0 * m.mu * gradient_outer_max_eigenvalue(b),
+                                        viscous_hg ? 0.0 : eps_hg * modulus * gns * gamma_sq / 3.0);
+        const ElementStep st = viscosity_and_step(step, lch, ls, modulus, rho, rho * vol, trd, added_mass_of(el, e));
         el.internal_energy[e] += vol * (w.power - st.qv * trd * dt_strain);
         el.plastic_work[e] += vol * w.plastic;
 
         double fx[8], fy[8], fz[8];
         hex8::stress_forces(s, st.qv, vol, b, fx, fy, fz);
-        double gamma[4][8], qdot[4][3];
-        hex8::hourglass_shape_vectors(x, y, z, b, gamma);
         hex8::hourglass_rates(gamma, vx, vy, vz, qdot);
         const double c = std::sqrt(modulus / rho);
         const double k_hg = viscous_hg ? 16.0 * eps_hg * rho * c * std::cbrt(vol * vol)
-                                       : eps_hg * modulus * vol * hex8::gradient_norm_squared(b) / 3.0;
+                                       : eps_hg * modulus * vol * gns / 3.0;
         el.hourglass_energy[e] += hex8::add_hourglass_control(gamma, qdot, viscous_hg, k_hg, dt_strain,
                                                               &el.hourglass[12 * e], fx, fy, fz);
         store_corner_forces(el, e, fx, fy, fz);

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "fe_head/hex8_selective.hpp"
+#include "fe_head/stable_step.hpp"
 
 namespace crushpad::fe {
 
@@ -68,10 +69,14 @@ ElementLoopSummary selective_reduced_element_forces(const SolverControls& contro
         el.sxy[e] = s_mean[3] / vol; el.syz[e] = s_mean[4] / vol; el.szx[e] = s_mean[5] / vol;
         el.plastic_strain[e] = eps_mean / vol;
 
-        // The one-point element's rule: with the volumetric part at one point the element's
-        // highest frequency stays that of the dilatational mode (test_selective_reduced.cpp).
+        // The frequency bound of stable_step.hpp for B-bar: the mean-dilatation volumetric term,
+        // the eight points' deviatoric terms volume-averaged (test_selective_reduced.cpp).
         const double lch = vol / std::sqrt(hex8::max_face_area_squared(x, y, z));
-        const ElementStep st = viscosity_and_step(step, lch, modulus, rho, rho * vol, trd, added_mass_of(el, e));
+        double deviatoric = 0.0;
+        for (int g = 0; g < np; ++g) deviatoric += w[g] * gradient_outer_max_eigenvalue(b[g]);
+        const double ls = stable_length(modulus, (modulus - 4.0 * m.mu / 3.0) * hex8::gradient_norm_squared(bbar),
+                                        2.0 * m.mu * deviatoric / vol, 0.0);
+        const ElementStep st = viscosity_and_step(step, lch, ls, modulus, rho, rho * vol, trd, added_mass_of(el, e));
         el.internal_energy[e] += power - vol * st.qv * trd * dt_strain;
         el.plastic_work[e] += work_plastic;
 

@@ -105,28 +105,30 @@ struct ElementStep {
 };
 
 /// Bulk viscosity (compression only: tr d < 0) q = rho l (C1 c + C0 l |tr d|) |tr d| and the
-/// element's stable step l / (Q + sqrt(Q^2 + c^2)), Q = C1 c + C0 l |tr d|, c = sqrt(modulus /
-/// rho), l = lch. With mass scaling on (added_mass not null) an element whose step times the
+/// element's stable step l_s / (Q + sqrt(Q^2 + c^2)), Q = C1 c + C0 l |tr d|, c = sqrt(modulus /
+/// rho), l = lch (V / A_max, the viscosity's length), l_s = min(lch, step_length) with
+/// step_length the element's frequency bound (stable_step.hpp). With mass scaling on (added_mass not null) an element whose step times the
 /// safety factor falls below the target gets just enough added mass (never less than it has) to
 /// keep it: solving for the c that gives safety * step = target,
-/// c^2 + 2 L C1 c - (L^2 - 2 L q2) = 0 with L = l safety / target and q2 = C0 l |tr d|, and the
+/// c^2 + 2 L C1 c - (L^2 - 2 L q2) = 0 with L = l_s safety / target and q2 = C0 l |tr d|, and the
 /// density that gives it. When the quadratic term alone is too large (L <= 2 q2) no mass helps;
 /// the step stays short and the solver reports it. mass is the element's physical mass rho V;
 /// added_mass is element e's entry of ElementState::added_mass (added_mass_of).
-inline ElementStep viscosity_and_step(const StepControls& k, double lch, double modulus,
+inline ElementStep viscosity_and_step(const StepControls& k, double lch, double step_length, double modulus,
                                       double rho, double mass, double trd, double* added_mass) {
     ElementStep out;
     const double c = std::sqrt(modulus / rho);
+    const double ls = std::min(lch, step_length);
     double qs = 0.0;
     if (trd < 0.0) {
         qs = k.c1 * c + k.c0 * lch * (-trd);
         out.qv = rho * lch * qs * (-trd);
     }
-    out.time_step = lch / (qs + std::sqrt(qs * qs + c * c));
+    out.time_step = ls / (qs + std::sqrt(qs * qs + c * c));
     if (added_mass && k.safety * out.time_step < k.scaled_step) {
         const double c1 = trd < 0.0 ? k.c1 : 0.0;
         const double q2 = trd < 0.0 ? k.c0 * lch * (-trd) : 0.0;
-        const double big_l = lch * k.safety / k.scaled_step;
+        const double big_l = ls * k.safety / k.scaled_step;
         const double disc = big_l * big_l * c1 * c1 + big_l * big_l - 2.0 * big_l * q2;
         if (big_l > 2.0 * q2 && disc > 0.0) {
             const double c_needed = std::sqrt(disc) - big_l * c1;
@@ -138,7 +140,7 @@ inline ElementStep viscosity_and_step(const StepControls& k, double lch, double 
         }
         const double cs = std::sqrt(modulus / (rho * (1.0 + *added_mass / mass)));
         const double q = c1 * cs + q2;
-        out.time_step = lch / (q + std::sqrt(q * q + cs * cs));
+        out.time_step = ls / (q + std::sqrt(q * q + cs * cs));
     }
     return out;
 }

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 #include "core/error.hpp"
 #include "fe_head/head_impact.hpp"
@@ -138,15 +139,15 @@ TEST(SelectiveReduced, NearlyIncompressibleElementHasOneVolumetricModeOnly) {
     EXPECT_GT(stiff(23), 100 * soft(23));
 }
 
-// The selective-reduced element's highest frequency (one element, lumped masses) is the
-// one-point element's: both have the same rank-one volumetric stiffness, and their dilatational
-// mode is the highest. So the one-point stable-step rule serves both, as well (or as badly) as
-// it serves the one-point element. Measured, both elements alike: the isolated element's
-// 2 / omega_max is below the rule's step by x 1.00 (nu 0), 1.36 (0.3), 1.71 (0.49) and 1.73
-// (nu -> 0.5): omega^2 of the pure dilatation of a cube is 12 K / (rho h^2), the rule assumes
-// 4 (lambda + 2 mu) / (rho h^2). A mesh does not reach the isolated element's bound, but free
-// corners and edges come close (see the report of this option).
-TEST(SelectiveReduced, HighestFrequencyIsThatOfTheOnePointElement) {
+// The stable step of both elements is safe (below 2 / omega_max of the isolated element with its
+// lumped masses, for the one-point element with its hourglass springs) at every nu up to 0.4999,
+// cube and distorted, and tight for the one-point cube (stable_step.hpp: the bound is exact there
+// without springs). The rule it replaced, L / c with the P-wave speed, was above 2 / omega_max by
+// x 1.00 (nu 0), 1.36 (0.3), 1.71 (0.49) and 1.73 (0.4999): the cube's pure dilatation has
+// omega^2 = 12 K / (rho h^2), the old rule assumed 4 (lambda + 2 mu) / (rho h^2). The B-bar bound
+// is loose at low nu (0.52 of the critical step at nu 0, 0.74 at 0.3, 0.98 at 0.49: its deviatoric
+// term takes the eight points' gradients, 16/9 of the centre's on a cube).
+TEST(SelectiveReduced, StableStepIsBelowTheHighestFrequencyAtAnyPoissonRatio) {
     auto omega_max = [](const Assembled& a) {
         const Eigen::VectorXd s = a.mass.cwiseSqrt().cwiseInverse();
         const Eigen::MatrixXd scaled = s.asDiagonal() * a.stiffness * s.asDiagonal();
@@ -157,15 +158,64 @@ TEST(SelectiveReduced, HighestFrequencyIsThatOfTheOnePointElement) {
             const Material m = test::elastic(1e6, nu, 1000.0);
             const Model model = distort ? distorted_element(m) : test::block_model(0.01, 0.01, 0.01, 1, 1, 1, m);
             const Assembled sr = assemble(model, selective), op = assemble(model, one_point, 0.1);
-            const double w_sr = omega_max(sr), w_op = omega_max(op);
-            std::printf("nu %.4f %s: stable-step rule %.4g s; 2 / omega_max selective-reduced %.4g s, "
-                        "one-point %.4g s (rule / critical %.3f)\n",
-                        nu, distort ? "distorted" : "cube     ", sr.element_time_step, 2 / w_sr, 2 / w_op,
-                        sr.element_time_step * w_sr / 2);
-            EXPECT_NEAR(w_sr / w_op, 1.0, 0.01);
-            EXPECT_NEAR(sr.element_time_step / op.element_time_step, 1.0, 0.01);
+            const double crit_sr = 2.0 / omega_max(sr), crit_op = 2.0 / omega_max(op);
+            std::printf("nu %.4f %s: step / (2 / omega_max): one-point %.3f, selective-reduced %.3f\n", nu,
+                        distort ? "distorted" : "cube     ", op.element_time_step / crit_op, sr.element_time_step / crit_sr);
+            EXPECT_LE(op.element_time_step, crit_op * (1.0 + 1e-6)) << "one-point, nu " << nu;
+            EXPECT_LE(sr.element_time_step, crit_sr * (1.0 + 1e-6)) << "selective-reduced, nu " << nu;
+            // Not needlessly short: the one-point cube within 3% (the springs' share is a trace
+            // bound), every case within a factor 0.5.
+            if (!distort) {
+                EXPECT_GT(op.element_time_step, 0.97 * crit_op) << "one-point cube, nu " << nu;
+            }
+            EXPECT_GT(op.element_time_step, 0.5 * crit_op) << "one-point, nu " << nu;
+            EXPECT_GT(sr.element_time_step, 0.5 * crit_sr) << "selective-reduced, nu " << nu;
         }
     }
+}
+
+// A free nu 0.49 block excited at random (every node's velocity drawn from a seeded uniform
+// distribution, no bulk viscosity, hourglass springs on) at the default safety 0.9: the total
+// energy stays at its start value for 4000 cycles (an unstable mode would grow without bound; the
+// old rule's step blew this block up). Both elements, regular and distorted meshes.
+TEST(SelectiveReduced, AFreeNearlyIncompressibleBlockExcitedAtRandomStaysStable) {
+    for (ElementFormulation element : {one_point, selective})
+        for (bool distort : {false, true}) {
+            Model model = test::block_model(0.03, 0.03, 0.03, 3, 3, 3, test::elastic(1e6, 0.49, 1000.0));
+            std::mt19937_64 rng(11);
+            std::uniform_real_distribution<double> u(-1.0, 1.0);
+            const std::size_t nn = model.mesh.num_nodes();
+            if (distort)
+                for (std::size_t i = 0; i < nn; ++i) {
+                    model.mesh.x[i] += 1.5e-3 * u(rng);
+                    model.mesh.y[i] += 1.5e-3 * u(rng);
+                    model.mesh.z[i] += 1.5e-3 * u(rng);
+                }
+            model.vx0.resize(nn);
+            model.vy0.resize(nn);
+            model.vz0.resize(nn);
+            for (std::size_t i = 0; i < nn; ++i) {
+                model.vx0[i] = 0.01 * u(rng);
+                model.vy0[i] = 0.01 * u(rng);
+                model.vz0[i] = 0.01 * u(rng);
+            }
+            model.controls.element = element;
+            model.controls.time_step_safety = 0.9;
+            model.controls.bulk_viscosity_linear = 0.0;
+            model.controls.bulk_viscosity_quadratic = 0.0;
+            Solver solver(model);
+            solver.step(true);
+            const double start = solver.energies().total();
+            double worst = 0.0;
+            for (int n = 0; n < 4000; ++n) {
+                solver.step(n % 50 == 0);
+                if (n % 50 == 0) worst = std::max(worst, std::abs(solver.energies().total() / start - 1.0));
+            }
+            std::printf("%s %s: %zu cycles of %.3g s, largest energy change %.2e\n",
+                        element == selective ? "selective-reduced" : "one-point", distort ? "distorted" : "regular",
+                        solver.cycles(), solver.time_step(), worst);
+            EXPECT_LT(worst, 1e-3) << (element == selective ? "selective-reduced" : "one-point") << (distort ? " distorted" : "");
+        }
 }
 
 // Patch test as test_patch.cpp: a linear velocity field on 8 distorted elements gives the same
@@ -458,7 +508,8 @@ TEST(SelectiveReduced, MassScalingHoldsTheStep) {
     const HeadImpactResult r0 = run_head_impact(spec);
     double dt_min = r0.time_step.y[1];
     for (std::size_t k = 1; k < r0.time_step.size(); ++k) dt_min = std::min(dt_min, r0.time_step.y[k]);
-    spec.solver.mass_scaling_time_step = 0.7 * r0.time_step.y[1];
+    // Below every element's step at the start (nothing scaled then), above the crushed ones'.
+    spec.solver.mass_scaling_time_step = 0.9 * r0.time_step.y[1];
     const HeadImpactResult r1 = run_head_impact(spec);
     double dt_min1 = r1.time_step.y[1];
     for (std::size_t k = 1; k < r1.time_step.size(); ++k) dt_min1 = std::min(dt_min1, r1.time_step.y[k]);

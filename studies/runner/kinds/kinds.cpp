@@ -9,6 +9,8 @@ const std::vector<StudyKind>& study_kinds() {
         doe_kind(),
         head_impact_kind(),
         optimize_kind(),
+        pendulum_rig_kind(),
+        seat_structure_kind(),
         sled_kind(),
     };
     return kinds;

@@ -58,6 +58,8 @@ StudyKind crush_chart_kind();
 StudyKind doe_kind();
 StudyKind head_impact_kind();
 StudyKind optimize_kind();
+StudyKind pendulum_rig_kind();
+StudyKind seat_structure_kind();
 StudyKind sled_kind();
 
 }  // namespace crushpad::studies

@@ -76,6 +76,11 @@ public:
         pls_.init();
         pls_.adv(0);
         pls_.schr(0.0, 0.95);
+        // Axis labels as plain numbers up to 6 digits: with PLplot's default a y axis reaching 1000
+        // is labelled in units of 10^3 with a "(x10^3)" written above the plot's top-left corner,
+        // outside the page's margin, where it is clipped and the axis reads as the wrong unit.
+        pls_.sxax(6, 0);
+        pls_.syax(6, 0);
     }
     plstream& operator*() { return pls_; }
     plstream* operator->() { return &pls_; }

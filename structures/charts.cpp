@@ -1,6 +1,7 @@
 // Chart descriptions for the seat and the rig; see charts.hpp.
 #include "structures/charts.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/chart_series.hpp"
@@ -18,19 +19,36 @@ std::string label(Formulation f) {
     return "";
 }
 
+// core::write_chart puts the legend in the top right corner of the plot: raise the top of the
+// y axis so that the legend sits above the data instead of on it (about 7.5% of the height a line).
+void room_for_legend(core::LineChart& c) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (const core::Series& s : c.series)
+        for (double y : s.y) {
+            lo = std::min(lo, y);
+            hi = std::max(hi, y);
+        }
+    if (!(hi > lo)) return;
+    const double span = hi - lo, share = std::min(0.6, 0.1 + 0.075 * static_cast<double>(c.series.size()));
+    c.y_range = std::make_pair(lo - 0.04 * span, hi + span * share / (1.0 - share));
+}
+
 }  // namespace
 
 std::vector<NamedChart> seat_charts(const SeatStructureResult& r) {
     const double ms = 1000.0, g = 1.0 / core::standard_gravity, mm = 1000.0;
     std::vector<NamedChart> charts;
-    core::LineChart acc =
-        core::line_chart("Seat-pan acceleration (seed Figure 7.17)", "time (ms)", "pan acceleration x (g)");
+    core::LineChart acc = core::line_chart("Seat-pan acceleration along x, filtered (seed Figure 7.17)", "time (ms)",
+                                           "pan acceleration x (g)");
     for (const auto& run : r.runs) acc.series.push_back(core::series_of(label(run.formulation), run.pan_ax_filtered, ms, g));
+    room_for_legend(acc);
     charts.emplace_back("seat_pan_acceleration", acc);
 
     core::LineChart load =
         core::line_chart("Loaded node (middle of the front leg)", "time (ms)", "displacement x (mm)");
     for (const auto& run : r.runs) load.series.push_back(core::series_of(label(run.formulation), run.load_node_ux, ms, mm));
+    room_for_legend(load);
+    load.y2 = core::SecondaryAxis{1.0 / (mm * core::inch_in_metre), "displacement x (in)"};
     charts.emplace_back("seat_load_node", load);
 
     core::LineChart rear =
@@ -39,6 +57,8 @@ std::vector<NamedChart> seat_charts(const SeatStructureResult& r) {
         rear.series.push_back(core::series_of(label(run.formulation) + ", node 5", run.rear_top_ux, ms, mm));
         rear.series.push_back(core::series_of(label(run.formulation) + ", node 3", run.rear_mid_ux, ms, mm, core::LineStyle::Dashed));
     }
+    room_for_legend(rear);
+    rear.y2 = core::SecondaryAxis{1.0 / (mm * core::inch_in_metre), "displacement x (in)"};
     charts.emplace_back("seat_rear_nodes", rear);
 
     core::LineChart push =
@@ -52,6 +72,8 @@ std::vector<NamedChart> seat_charts(const SeatStructureResult& r) {
         }
         push.series.push_back(s);
     }
+    room_for_legend(push);
+    push.y2 = core::SecondaryAxis{1000.0 / core::lbf_in_newton, "load (lbf)"};
     charts.emplace_back("seat_push", push);
 
     core::LineChart t71 =
@@ -77,6 +99,9 @@ std::vector<NamedChart> seat_charts(const SeatStructureResult& r) {
         }
         t71.series.push_back(s);
     }
+    room_for_legend(t71);
+    t71.y2 = core::SecondaryAxis{1.0 / (mm * core::inch_in_metre), "displacement (in)"};
+    t71.x_range = std::make_pair(2.0, 21.0);  // the first and last nodes off the frame
     charts.emplace_back("seat_table71", t71);
 
     for (const auto& run : r.runs) {
@@ -86,12 +111,15 @@ std::vector<NamedChart> seat_charts(const SeatStructureResult& r) {
         for (std::size_t j = 0; j < run.hinge_rotation.size(); ++j) {
             core::Series s;
             s.label = "hinge " + std::to_string(j + 1);
+            // Hinges 1 and 3 (and 4 and 5) follow nearly the same path: 3 and 5 dashed over them.
+            s.style = j == 2 || j == 4 ? core::LineStyle::Dashed : core::LineStyle::Solid;
             for (std::size_t i = 0; i < run.hinge_rotation[j].size(); ++i) {
                 s.x.push_back(run.hinge_rotation[j].y[i] * 1000.0);
                 s.y.push_back(run.hinge_moment[j].y[i]);
             }
             h.series.push_back(s);
         }
+        room_for_legend(h);
         charts.emplace_back("seat_hinges", h);
     }
     return charts;
@@ -101,31 +129,37 @@ std::vector<NamedChart> rig_charts(const PendulumRigResult& r, const std::string
     const double ft = core::foot_in_metre, in = core::inch_in_metre;
     std::vector<NamedChart> charts;
     core::LineChart env =
-        core::line_chart(title + ": peak stress along the beam", "distance from the hinge (ft)", "|N|/A + |M|/S (MPa)");
+        core::line_chart(title + ": peak stress along the beam (Figures 4.11-4.13)", "distance from the hinge (ft)", "|N|/A + |M|/S (MPa)");
     core::Series s;
-    s.label = "crushpad";
+    s.label = "beam model, largest over the run";
     s.style = core::LineStyle::LinePoints;
     for (std::size_t i = 0; i < r.envelope_position.size(); ++i) {
         s.x.push_back(r.envelope_position[i] / ft);
         s.y.push_back(r.envelope_stress[i] / 1e6);
     }
     env.series = {s, core::level_line("yield stress", s.x.front(), s.x.back(), r.yield_stress / 1e6)};
+    room_for_legend(env);
+    env.y2 = core::SecondaryAxis{1e6 / (1e3 * core::lbf_in_newton / (in * in)), "stress (ksi)"};
     charts.emplace_back("rig_stress_along_beam", env);
 
     core::LineChart st =
         core::line_chart(title + ": shock stroke", "time (s)", "stroke (in)");
     st.series.push_back(core::series_of("beam model", r.stroke, 1.0, 1.0 / in));
     st.series.push_back(core::level_line("stroke limit", r.stroke.t.front(), r.stroke.t.back(), r.stroke_limit / in));
+    room_for_legend(st);
     charts.emplace_back("rig_stroke", st);
 
     core::LineChart rot =
         core::line_chart(title + ": rotation of the pendulum", "time (s)", "rotation (rad)");
-    rot.series.push_back(core::series_of("chord hinge-end", r.rotation, 1.0));
+    rot.series.push_back(core::series_of("beam model, chord from the hinge to the end", r.rotation, 1.0));
+    room_for_legend(rot);
     charts.emplace_back("rig_rotation", rot);
 
     core::LineChart force =
         core::line_chart(title + ": shock force", "time (s)", "force (N)");
     force.series.push_back(core::series_of("all shocks", r.damper_force, 1.0));
+    room_for_legend(force);
+    force.y2 = core::SecondaryAxis{1.0 / core::lbf_in_newton, "force (lbf)"};
     charts.emplace_back("rig_damper_force", force);
     return charts;
 }
@@ -152,6 +186,7 @@ NamedChart table41_chart(const std::vector<Table41Row>& rows) {
         seed_f.y.push_back(rows[i].seed_shock_fail ? 1.1 : 0.9);
     }
     c.series = {stress, stroke, seed_y, seed_f, core::level_line("limit", 0.5, rows.size() + 0.5, 1.0)};
+    room_for_legend(c);
     return {"table41", c};
 }
 

@@ -269,7 +269,7 @@ StudyOutcome run_rig(const StudyFile& study, ResultDir& results, const Progress&
     progress(0.0, "the rig run, Table 4.1 and the trial test");
     const RigStudyResult res = run_rig_study(inputs);
     progress(0.7, "writing histories and charts");
-    write_rig_data(inputs, res, results);
+    write_rig_data(res, results);
     const st::PendulumRigResult& r = res.rig;
     nlohmann::json rows = nlohmann::json::array(), flips = nlohmann::json::array(), sens = nlohmann::json::array();
     for (const st::Table41Row& row : res.table41) rows.push_back(row_json(row));

@@ -69,6 +69,6 @@ Schema pendulum_rig_schema();
 std::string rig_report_markdown(const StudyFile& study, const RigStudyInputs& inputs, const RigStudyResult& result);
 
 /// histories.csv, table41.csv, stress_along_beam.csv and the charts (pendulum_rig_report.cpp).
-void write_rig_data(const RigStudyInputs& inputs, const RigStudyResult& result, ResultDir& results);
+void write_rig_data(const RigStudyResult& result, ResultDir& results);
 
 }  // namespace crushpad::studies

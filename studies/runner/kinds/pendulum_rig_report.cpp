@@ -48,7 +48,7 @@ std::vector<std::string> rig_warnings(const RigStudyInputs& inputs, const st::Pe
     return w;
 }
 
-void write_rig_data(const RigStudyInputs& inputs, const RigStudyResult& res, ResultDir& results) {
+void write_rig_data(const RigStudyResult& res, ResultDir& results) {
     const st::PendulumRigResult& r = res.rig;
     core::CsvTable h;
     h.names = {"time", "rotation", "stroke", "stroke_in", "damper_force", "damper_force_lbf", "max_stress_along_beam", "kinetic_energy"};
@@ -64,7 +64,7 @@ void write_rig_data(const RigStudyInputs& inputs, const RigStudyResult& res, Res
     for (double x : r.envelope_position) e.columns[1].push_back(x / ft);
     for (double s : r.envelope_stress) e.columns[3].push_back(s / 1e6);
     results.write_csv("stress_along_beam.csv", e);
-    for (const auto& [name, chart] : st::rig_charts(r, inputs.rig.name)) results.write_chart(name, chart);
+    for (const auto& [name, chart] : st::rig_charts(r, "Striking pendulum")) results.write_chart(name, chart);
     if (res.table41.empty()) return;
     core::CsvTable t;
     t.names = {"row", "seed_yield", "yields", "seed_shock_fail", "rigid_shock_fails", "stress", "yield_stress", "rigid_stroke", "beam_stroke", "inertia"};

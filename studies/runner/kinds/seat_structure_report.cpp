@@ -128,7 +128,7 @@ std::string seat_report_markdown(const StudyFile& study, const SeatStudyInputs& 
           " kg (" + fmt("%.2f", result.total_mass / core::lbm_in_kg) + " lbm)" +
           (s.pan_mass > 0 ? ", plus " + fmt("%.3g", s.pan_mass) + " kg at the pan" : std::string()) + ".\n";
     md += "- Load: " + fmt("%.0f", std::hypot(s.load_x, s.load_y)) + " N (" + fmt("%.0f", std::hypot(s.load_x, s.load_y) / lbf) +
-          " lbf) along (" + fmt("%.3g", s.load_x) + ", " + fmt("%.3g", s.load_y) + ") N at the middle of the front leg (\"between "
+          " lbf) along (" + fmt("%.0f", s.load_x) + ", " + fmt("%.0f", s.load_y) + ") N at the middle of the front leg (\"between "
           "hinges 3 and 4\", 7.3; \"node 3 of flexible body 4\", Table 7.2). Its direction is not given: along -x [EST], since a "
           "vertical load on the vertical front leg turns no hinge and Table 7.1 is a sway. Table 7.1's load is not given either: "
           "the same load is used [EST], and its displacements (no unit in the seed) are read as m.\n";
@@ -143,7 +143,7 @@ std::string seat_report_markdown(const StudyFile& study, const SeatStudyInputs& 
     md += "- Table 7.1's node numbers read as [EST]: 3 rear mid-leg, 5 rear top, 10 pan middle, 15 front top, 20 the loaded node.\n";
     md += "- Dynamics: the step load with " + std::string(s.initial_velocities ? "Table 7.2's initial velocities" : "the seat at rest") +
           ", " + fmt("%g", s.duration * 1e3) + " ms [EST], no structural damping, pan acceleration filtered at CFC " +
-          fmt("%g", s.pan_filter_cfc) + " [EST: SAE J211's class for structures].\n\n";
+          fmt("%g", s.pan_filter_cfc) + " [EST: SAE J211's class for structural accelerations].\n\n";
 
     md += "## Table 7.1: linear static displacement (mm)\n\n| seed node | reading [EST] | seed, plastic hinges | seed, finite elements |";
     for (const auto& run : result.runs) md += " crushpad, " + formulation_label(run.formulation) + " |";
@@ -220,7 +220,22 @@ std::string seat_report_markdown(const StudyFile& study, const SeatStudyInputs& 
     row("time step, steps", [](const auto& r) { return fmt("%.2f", r.time_step * 1e6) + " us, " + std::to_string(r.steps); });
     md += "\nThe frame has no structural damping and keeps ringing after the load, so the displacement at the end of the run is "
           "the permanent set plus an oscillation; the hinge models' permanent rotations are the set itself. Figure 7.17's values "
-          "are not available to compare; the seed says only that the flexible model's pan response \"does not abruptly change\".\n\n";
+          "are not available to compare; the seed says only that the flexible model's pan response \"does not abruptly change\"";
+    const structures::SeatFormulationResult *rigid = nullptr, *flexible = nullptr;
+    for (const auto& run : result.runs) {
+        if (run.formulation == Formulation::PlasticHinge) rigid = &run;
+        if (run.formulation == Formulation::RigidFlexible) flexible = &run;
+    }
+    if (rigid && flexible && rigid->peak_pan_acceleration_g > 0.0)
+        md += "; here the rigid-flexible pan peak is " +
+              fmt("%.1f", 100.0 * (1.0 - flexible->peak_pan_acceleration_g / rigid->peak_pan_acceleration_g)) +
+              "% below the rigid (plastic-hinge) one";
+    md += ".";
+    if (s.initial_velocities)
+        md += " Pan accelerations this large come from the initial velocities (" +
+              fmt("%.1f", std::hypot(s.body_velocities[1].vx, s.body_velocities[1].vy)) + " m/s at the pan, Table 7.2) stopped in a "
+              "few milliseconds by a frame of " + fmt("%.2f", result.total_mass + s.pan_mass) + " kg with no occupant on it.";
+    md += "\n\n";
 
     md += "## Charts\n\n";
     for (const char* c : {"seat_table71", "seat_push", "seat_pan_acceleration", "seat_load_node", "seat_rear_nodes", "seat_hinges"})

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/units.hpp"
+#include "structures/seat_model.hpp"
 #include "studies/runner/kinds/kinds.hpp"
 #include "studies/runner/kinds/limit_checks.hpp"
 #include "studies/runner/results/summary.hpp"
@@ -313,7 +314,13 @@ StudyKind seat_structure_kind() {
     k.schema = seat_structure_schema();
     k.check = [](const StudyFile& study) { SeatStudyInputs::from(study.values); };
     k.run = run_seat;
-    k.model = nullptr;
+    // As a model (the seat_sled kind and the engines): the frame's answer to a load on its pan.
+    k.model = [](const StudyFile& study) -> std::unique_ptr<core::Model> {
+        structures::SeatPanCase c;
+        c.seat = SeatStudyInputs::from(study.values).seat;
+        c.formulation = c.seat.formulations.front();
+        return std::make_unique<structures::SeatStructureModel>(c, study.file);
+    };
     return k;
 }
 

@@ -10,6 +10,7 @@ const std::vector<StudyKind>& study_kinds() {
         head_impact_kind(),
         optimize_kind(),
         pendulum_rig_kind(),
+        seat_sled_kind(),
         seat_structure_kind(),
         sled_kind(),
     };

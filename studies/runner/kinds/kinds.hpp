@@ -59,6 +59,7 @@ StudyKind doe_kind();
 StudyKind head_impact_kind();
 StudyKind optimize_kind();
 StudyKind pendulum_rig_kind();
+StudyKind seat_sled_kind();
 StudyKind seat_structure_kind();
 StudyKind sled_kind();
 

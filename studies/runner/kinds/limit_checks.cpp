@@ -1,5 +1,7 @@
 #include "studies/runner/kinds/limit_checks.hpp"
 
+#include <cmath>
+
 #include "studies/runner/results/summary.hpp"
 
 namespace crushpad::studies {
@@ -20,8 +22,10 @@ std::string failed_limits_text(const std::vector<core::CriterionCheck>& checks) 
     for (const core::CriterionCheck& c : checks) {
         if (c.pass) continue;
         const std::string unit = c.unit.empty() ? "" : " " + c.unit;
-        out += (out.empty() ? "" : ", ") + c.criterion + " " + fmt("%.3g", c.value) + unit + " > " + fmt("%.3g", c.limit) +
-               unit + " (" + fmt("%.1f", -100.0 * c.margin) + "% over)";
+        // Three figures, but whole numbers from 100 up (2717 lbf, not 2.72e+03 lbf).
+        auto number = [](double x) { return std::abs(x) >= 100.0 ? fmt("%.0f", x) : fmt("%.3g", x); };
+        out += (out.empty() ? "" : ", ") + c.criterion + " " + number(c.value) + unit + " > " + number(c.limit) + unit + " (" +
+               fmt("%.1f", -100.0 * c.margin) + "% over)";
     }
     return out;
 }

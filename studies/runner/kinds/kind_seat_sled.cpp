@@ -135,6 +135,13 @@ StudyOutcome run_seat_sled(const StudyFile& study, ResultDir& results, const Pro
             c.seat = seat.model->evaluate(pan);
         } catch (const core::ParameterError& e) {
             throw v.error("seat.wall_factors", "factor " + fmt("%g", factors[i]) + " makes a seat the seat model refuses: " + e.what());
+        } catch (const Error& e) {
+            // A push the frame model cannot follow: with rigid links (plastic_hinge) a load along the
+            // legs is carried axially and the mechanism locks.
+            throw v.error("seat.formulation", "the " + v.string("seat.formulation") + " frame could not be pushed at its pan " +
+                                                  fmt("%.0f", v.number("seat.load_angle") * 180.0 / core::pi) + " deg from straight down (" +
+                                                  e.what() + "); rigid links carry a load along the legs axially, so use beam_fe or "
+                                                  "rigid_flexible, or another seat.load_angle");
         }
         c.stroke_load = frames * c.seat.scalars.at("pan_mean_load");
         core::ParameterPoint yield_point;
@@ -167,6 +174,13 @@ StudyOutcome run_seat_sled(const StudyFile& study, ResultDir& results, const Pro
     results.write_chart("seat_sled_stroke", stroke);
 
     const double lr = scalar(rigid.out, "lumbar_lb");
+    // How hard the occupant presses the pan on the rigid seat (its pan contacts, summed in time).
+    double pan_force = 0.0;
+    {
+        const core::TimeSeries& pelvis = rigid.out.history("contact_seat_pan_pelvis_lbf");
+        const core::TimeSeries& legs = rigid.out.history("contact_seat_pan_upper_leg_lbf");
+        for (std::size_t k = 0; k < pelvis.size() && k < legs.size(); ++k) pan_force = std::max(pan_force, pelvis.y[k] + legs.y[k]);
+    }
     std::string md = "# " + study.name + ": the seat frame under the occupant\n\n";
     if (!study.description.empty()) md += study.description + "\n\n";
     md += "Study kind `seat_sled`, from `" + study.file + "`, " + fmt("%.2f", wall_time) + " s. The two models are coupled through the "
@@ -181,16 +195,18 @@ StudyOutcome run_seat_sled(const StudyFile& study, ResultDir& results, const Pro
           "its displacement, so it absorbs what the frame would) once its contacts press harder than that, and never returns, so the "
           "stroke at the end is the seat's permanent set; the frame's elastic deflection and hardening are left out; the wall "
           "factors thin the tube (" + fmt("%.3f", base_wall / in) + " in) to show what a weaker frame does.\n\n";
+    md += "On the rigid seat the occupant presses the pan with up to " + fmt("%.0f", pan_force) + " lbf (pelvis and thighs, "
+          "contact_seat_pan_*): a seat whose stroke load is above that does not yield, and its lumbar load is the rigid seat's.\n\n";
     md += "| seat | tube wall | frame: largest / mean push load (lbf) | stroke load, all frames (lbf) | lumbar (lbf) | vs rigid | HIC | "
           "permanent set (in) | verdict |\n|---|---|---|---|---|---|---|---|---|\n";
     md += "| rigid seat | - | - | - | " + fmt("%.0f", lr) + " | - | " + fmt("%.0f", scalar(rigid.out, "hic")) + " | 0 | " +
-          core::to_string(rigid.verdict) + ": " + limits_verdict_line(rigid.checks, rigid.out.quality) + " |\n";
+          limits_verdict_line(rigid.checks, rigid.out.quality) + " |\n";
     for (const SeatCase& c : cases) {
         const double ly = scalar(c.run.out, "lumbar_lb");
         md += "| " + c.run.name + " | " + fmt("%.3f", c.wall / in) + " in | " + fmt("%.0f", c.seat.scalars.at("pan_collapse_load") / lbf) + " / " +
               fmt("%.0f", c.seat.scalars.at("pan_mean_load") / lbf) + " | " + fmt("%.0f", c.stroke_load / lbf) + " | " + fmt("%.0f", ly) +
               " | " + pct(ly, lr) + " | " + fmt("%.0f", scalar(c.run.out, "hic")) + " | " + fmt("%.2f", scalar(c.run.out, "seat_pan_stroke_in")) +
-              (scalar(c.run.out, "seat_pan_bottomed") > 0.5 ? " (bottomed)" : "") + " | " + core::to_string(c.run.verdict) + ": " +
+              (scalar(c.run.out, "seat_pan_bottomed") > 0.5 ? " (bottomed)" : "") + " | " +
               limits_verdict_line(c.run.checks, c.run.out.quality) + " |\n";
     }
     md += "\nA verdict is PASS only for a valid run whose checks all pass (lumbar " +
@@ -217,6 +233,7 @@ StudyOutcome run_seat_sled(const StudyFile& study, ResultDir& results, const Pro
     write_summary(study, results, {
         {"inputs", v.to_json()},
         {"frames", frames},
+        {"rigid_pan_force_lbf", pan_force},
         {"rigid", run_json(rigid)},
         {"seats", seats},
         {"wall_time_s", wall_time},

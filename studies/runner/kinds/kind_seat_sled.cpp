@@ -44,7 +44,7 @@ Schema seat_sled_schema() {
     s.quantity("seat.stroke_limit", Dimension::Length,
                "how far the pan may stroke; the frame is pushed this far to find its collapse load [EST]")
         .default_text("4 in").above(0.0).at_most(0.3);
-    s.numbers("seat.wall_factors", "the seat study's tube wall times each factor: one yielding seat each (1: the seat as given)")
+    s.numbers("seat.wall_factors", "the seat study's tube wall times each factor: one yielding seat each (1: the seat as given); the study's verdict is the first one's")
         .default_toml("[1.0]").above(0.0).at_most(1.0).items(1, 8);
     s.quantity("limits.permanent_set", Dimension::Length, "largest allowed permanent set of the seat pan (absent: not checked)")
         .make_optional().above(0.0);
@@ -230,12 +230,16 @@ StudyOutcome run_seat_sled(const StudyFile& study, ResultDir& results, const Pro
                          {"seat_warnings", c.seat.warnings}, {"stroke_load_n", c.stroke_load}, {"run", run_json(c.run)},
                          {"lumbar_change", lr > 0 ? nlohmann::json((scalar(c.run.out, "lumbar_lb") - lr) / lr) : nlohmann::json(nullptr)}});
     const core::Verdict overall = cases.front().run.verdict;
+    nlohmann::json checks = limit_checks_json(rigid.checks, rigid.name);
+    for (const SeatCase& c : cases)
+        for (const auto& k : limit_checks_json(c.run.checks, c.run.name)) checks.push_back(k);
     write_summary(study, results, {
         {"inputs", v.to_json()},
         {"frames", frames},
         {"rigid_pan_force_lbf", pan_force},
         {"rigid", run_json(rigid)},
         {"seats", seats},
+        {"checks", checks},
         {"wall_time_s", wall_time},
         {"verdict", core::to_string(overall)},
         {"pass", overall == core::Verdict::Pass},

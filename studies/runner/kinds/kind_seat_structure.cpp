@@ -248,11 +248,13 @@ StudyOutcome run_seat(const StudyFile& study, ResultDir& results, const Progress
     write_seat_data(result, results);
 
     bool valid = true, pass = true;
-    nlohmann::json runs = nlohmann::json::array();
+    nlohmann::json runs = nlohmann::json::array(), checks = nlohmann::json::array();
     for (std::size_t i = 0; i < result.runs.size(); ++i) {
         valid = valid && verdicts[i].quality.valid;
         pass = pass && verdicts[i].verdict == core::Verdict::Pass;
         runs.push_back(run_json(result.runs[i], verdicts[i]));
+        for (const auto& c : limit_checks_json(verdicts[i].checks, std::string(structures::formulation_name(verdicts[i].formulation))))
+            checks.push_back(c);
     }
     const core::Verdict overall = !valid ? core::Verdict::Invalid : pass ? core::Verdict::Pass : core::Verdict::Fail;
     nlohmann::json seed = {{"nodes", structures::SeatStructureResult::table71_nodes},
@@ -270,6 +272,7 @@ StudyOutcome run_seat(const StudyFile& study, ResultDir& results, const Progress
                      {"wall_time_s", wall}}},
         {"seed_table71", seed},
         {"runs", runs},
+        {"checks", checks},
         {"verdict", core::to_string(overall)},
         {"pass", overall == core::Verdict::Pass},
     });

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/enum_names.hpp"
+
 namespace crushpad::core {
 
 void Quality::invalidate(std::string reason) {
@@ -17,14 +19,11 @@ std::string Quality::text() const {
     return out;
 }
 
-std::string to_string(Verdict v) {
-    switch (v) {
-        case Verdict::Pass: return "PASS";
-        case Verdict::Fail: return "FAIL";
-        case Verdict::Invalid: return "INVALID";
-    }
-    return "?";
-}
+namespace {
+constexpr EnumName<Verdict> verdict_names[] = {{Verdict::Pass, "PASS"}, {Verdict::Fail, "FAIL"}, {Verdict::Invalid, "INVALID"}};
+}  // namespace
+
+std::string to_string(Verdict v) { return std::string(enum_name(verdict_names, v)); }
 
 Verdict verdict(const std::vector<CriterionCheck>& checks, const Quality& quality) {
     if (!quality.valid) return Verdict::Invalid;

@@ -3,7 +3,9 @@
 // batch and the best screened designs (ranks_before) start further local searches.
 #include <algorithm>
 #include <numeric>
+#include <optional>
 
+#include "core/enum_names.hpp"
 #include "core/error.hpp"
 #include "doe/space_filling.hpp"
 #include "optimize/categorical.hpp"
@@ -121,19 +123,16 @@ Result solve_direct(const Problem& problem, const DirectOptions& options) {
     });
 }
 
-std::string to_string(Strategy s) {
-    switch (s) {
-        case Strategy::Direct: return "direct";
-        case Strategy::Surrogate: return "surrogate";
-        case Strategy::Srsm: return "srsm";
-    }
-    return "?";
-}
+namespace {
+constexpr core::EnumName<Strategy> strategy_names[] = {
+    {Strategy::Direct, "direct"}, {Strategy::Surrogate, "surrogate"}, {Strategy::Srsm, "srsm"}};
+}  // namespace
+
+std::string to_string(Strategy s) { return std::string(core::enum_name(strategy_names, s)); }
 
 Strategy strategy_from_string(const std::string& name) {
-    for (Strategy s : {Strategy::Direct, Strategy::Surrogate, Strategy::Srsm})
-        if (to_string(s) == name) return s;
-    throw Error("optimize: unknown strategy '" + name + "' (strategies: direct, surrogate, srsm)");
+    if (const std::optional<Strategy> s = core::enum_value(strategy_names, name)) return *s;
+    throw Error("optimize: unknown strategy '" + name + "' (strategies: " + core::enum_names_text(strategy_names) + ")");
 }
 
 Result solve(const Problem& problem, const SolveOptions& options) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 
+#include "core/enum_names.hpp"
 #include "core/error.hpp"
 #include "core/parameters.hpp"
 #include "core/units.hpp"
@@ -75,14 +76,11 @@ std::vector<std::string> keys_of(const core::ParameterPoint& p) {
 
 }  // namespace
 
-std::string to_string(Relation r) {
-    switch (r) {
-        case Relation::AtMost: return "<=";
-        case Relation::AtLeast: return ">=";
-        case Relation::Equal: return "==";
-    }
-    return "?";
-}
+namespace {
+constexpr core::EnumName<Relation> relation_names[] = {{Relation::AtMost, "<="}, {Relation::AtLeast, ">="}, {Relation::Equal, "=="}};
+}  // namespace
+
+std::string to_string(Relation r) { return std::string(core::enum_name(relation_names, r)); }
 
 // ---- Constraint, Objective ----
 

@@ -2,18 +2,17 @@
 
 #include <sstream>
 
+#include "core/enum_names.hpp"
 #include "core/parameters.hpp"
 
 namespace crushpad::optimize {
 
-std::string to_string(Outcome o) {
-    switch (o) {
-        case Outcome::Optimum: return "optimum";
-        case Outcome::Feasible: return "feasible, not converged";
-        case Outcome::Infeasible: return "infeasible";
-    }
-    return "?";
-}
+namespace {
+constexpr core::EnumName<Outcome> outcome_names[] = {
+    {Outcome::Optimum, "optimum"}, {Outcome::Feasible, "feasible, not converged"}, {Outcome::Infeasible, "infeasible"}};
+}  // namespace
+
+std::string to_string(Outcome o) { return std::string(core::enum_name(outcome_names, o)); }
 
 DesignReport report_design(const Problem& problem, const Evaluation& e) {
     DesignReport d;

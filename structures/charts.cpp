@@ -4,19 +4,16 @@
 #include <cmath>
 
 #include "core/chart_series.hpp"
+#include "core/enum_names.hpp"
 #include "core/units.hpp"
 
 namespace crushpad::structures {
 namespace {
 
-std::string label(Formulation f) {
-    switch (f) {
-    case Formulation::PlasticHinge: return "plastic hinges";
-    case Formulation::RigidFlexible: return "rigid-flexible";
-    case Formulation::BeamFE: return "beam FE";
-    }
-    return "";
-}
+constexpr core::EnumName<Formulation> formulation_labels[] = {
+    {Formulation::PlasticHinge, "plastic hinges"}, {Formulation::RigidFlexible, "rigid-flexible"}, {Formulation::BeamFE, "beam FE"}};
+
+std::string label(Formulation f) { return std::string(core::enum_name(formulation_labels, f, "")); }
 
 }  // namespace
 

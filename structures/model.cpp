@@ -8,19 +8,18 @@
 #include <numeric>
 #include <sstream>
 
+#include "core/enum_names.hpp"
 #include "core/error.hpp"
 #include "structures/checks.hpp"
 
 namespace crushpad::structures {
 
-std::string_view formulation_name(Formulation f) {
-    switch (f) {
-    case Formulation::PlasticHinge: return "plastic_hinge";
-    case Formulation::RigidFlexible: return "rigid_flexible";
-    case Formulation::BeamFE: return "beam_fe";
-    }
-    return "?";
-}
+namespace {
+constexpr core::EnumName<Formulation> formulation_names[] = {
+    {Formulation::PlasticHinge, "plastic_hinge"}, {Formulation::RigidFlexible, "rigid_flexible"}, {Formulation::BeamFE, "beam_fe"}};
+}  // namespace
+
+std::string_view formulation_name(Formulation f) { return core::enum_name(formulation_names, f); }
 
 void Model::body_acceleration(double t, double& ax, double& ay) const {
     ax = gravity_x - (base_acceleration_x.empty() ? 0.0 : base_acceleration_x.at(t));

@@ -1,7 +1,6 @@
 // crushpad crush and crushpad pendulum: the seed's two hand formulas (eq. 3.4 and eq. 4.1).
 #include <cmath>
 #include <cstdio>
-#include <memory>
 
 #include <nlohmann/json.hpp>
 
@@ -19,6 +18,14 @@ struct CrushOptions {
     std::string window = "none";
     bool json = false;
 };
+
+// The options of crushpad crush.
+void declare(CLI::App& c, CrushOptions& o) {
+    c.add_option("--velocity", o.velocity, "impact velocity with a unit, e.g. \"36 ft/s\"")->required();
+    c.add_option("--hic", o.hic, "HIC limit (1000 adult, 1200 child)")->capture_default_str();
+    c.add_option("--window", o.window, "maximum HIC window: none, 36ms or 15ms")->capture_default_str();
+    add_json_flag(c, o.json);
+}
 
 int run_crush(const CrushOptions& o, const Context& ctx) {
     const double v = option_quantity("--velocity", o.velocity, core::Dimension::Velocity);
@@ -52,6 +59,14 @@ struct PendulumOptions {
     bool json = false;
 };
 
+// The options of crushpad pendulum.
+void declare(CLI::App& c, PendulumOptions& o) {
+    c.add_option("--length", o.length, "pendulum length with a unit, e.g. \"19 ft\"")->required();
+    c.add_option("--angle", o.angle, "release angle from the vertical, e.g. \"30 deg\"");
+    c.add_option("--velocity", o.velocity, "wanted impact velocity, e.g. \"36 ft/s\" (gives the angle)");
+    add_json_flag(c, o.json);
+}
+
 int run_pendulum(const PendulumOptions& o, const Context& ctx) {
     if (o.angle.empty() == o.velocity.empty())
         throw Error("give exactly one of --angle (to get the impact velocity) or --velocity (to get the release angle)");
@@ -84,23 +99,11 @@ int run_pendulum(const PendulumOptions& o, const Context& ctx) {
 }  // namespace
 
 Command add_crush(CLI::App& app, const Context& ctx) {
-    auto o = std::make_shared<CrushOptions>();
-    CLI::App* c = app.add_subcommand("crush", "minimum crush of an ideal padding for a HIC limit (seed eq. 3.4)");
-    c->add_option("--velocity", o->velocity, "impact velocity with a unit, e.g. \"36 ft/s\"")->required();
-    c->add_option("--hic", o->hic, "HIC limit (1000 adult, 1200 child)")->capture_default_str();
-    c->add_option("--window", o->window, "maximum HIC window: none, 36ms or 15ms")->capture_default_str();
-    c->add_flag("--json", o->json, "print one JSON object");
-    return {c, [o, &ctx] { return run_crush(*o, ctx); }};
+    return subcommand(app, ctx, "crush", "minimum crush of an ideal padding for a HIC limit (seed eq. 3.4)", declare, run_crush);
 }
 
 Command add_pendulum(CLI::App& app, const Context& ctx) {
-    auto o = std::make_shared<PendulumOptions>();
-    CLI::App* c = app.add_subcommand("pendulum", "pendulum impact velocity or release angle (seed eq. 4.1)");
-    c->add_option("--length", o->length, "pendulum length with a unit, e.g. \"19 ft\"")->required();
-    c->add_option("--angle", o->angle, "release angle from the vertical, e.g. \"30 deg\"");
-    c->add_option("--velocity", o->velocity, "wanted impact velocity, e.g. \"36 ft/s\" (gives the angle)");
-    c->add_flag("--json", o->json, "print one JSON object");
-    return {c, [o, &ctx] { return run_pendulum(*o, ctx); }};
+    return subcommand(app, ctx, "pendulum", "pendulum impact velocity or release angle (seed eq. 4.1)", declare, run_pendulum);
 }
 
 }  // namespace crushpad::studies::cli

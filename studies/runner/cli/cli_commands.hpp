@@ -2,6 +2,7 @@
 // Internal to the CLI: each subcommand registers its options on the app and returns the function
 // that runs it once the arguments are parsed.
 #include <functional>
+#include <memory>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -25,6 +26,20 @@ struct Command {
     CLI::App* app = nullptr;
     std::function<int()> run;
 };
+
+/// Registers the subcommand `name` whose parsed values live in one Options struct: `declare(c, o)`
+/// adds the subcommand's options, bound to the fields of `o`; the command runs `run(o, ctx)`.
+template <class Options>
+Command subcommand(CLI::App& app, const Context& ctx, const std::string& name, const std::string& description,
+                   void (*declare)(CLI::App&, Options&), int (*run)(const Options&, const Context&)) {
+    auto options = std::make_shared<Options>();
+    CLI::App* c = app.add_subcommand(name, description);
+    declare(*c, *options);
+    return {c, [options, run, &ctx] { return run(*options, ctx); }};
+}
+
+/// The --json flag of the calculators: print one JSON object instead of text.
+inline void add_json_flag(CLI::App& c, bool& json) { c.add_flag("--json", json, "print one JSON object"); }
 
 Command add_hic(CLI::App& app, const Context& ctx);
 Command add_crush(CLI::App& app, const Context& ctx);

@@ -1,5 +1,4 @@
 // crushpad filter: SAE J211 CFC filtering of test channels into a CSV file.
-#include <memory>
 
 #include "core/cfc_filter.hpp"
 #include "core/csv.hpp"
@@ -16,6 +15,14 @@ struct FilterOptions {
     std::vector<std::string> channels;
     std::string output;
 };
+
+// The options of crushpad filter.
+void declare(CLI::App& c, FilterOptions& o) {
+    c.add_option("file", o.file, "CSV file or ISO-MME test (.mme file or directory)")->required();
+    c.add_option("--cfc", o.cfc, "channel frequency class: 1000, 600, 180 or 60")->capture_default_str();
+    c.add_option("--channel", o.channels, "channels to filter (repeat the option; default: all)");
+    c.add_option("-o,--output", o.output, "output CSV (default: <input stem>_cfc<CFC>.csv)");
+}
 
 int run_filter(const FilterOptions& o, const Context& ctx) {
     const double cfc = *parse_cfc(o.cfc, false);
@@ -44,13 +51,8 @@ int run_filter(const FilterOptions& o, const Context& ctx) {
 }  // namespace
 
 Command add_filter(CLI::App& app, const Context& ctx) {
-    auto o = std::make_shared<FilterOptions>();
-    CLI::App* c = app.add_subcommand("filter", "SAE J211 CFC filtering of channels (CSV or ISO-MME) into a CSV file");
-    c->add_option("file", o->file, "CSV file or ISO-MME test (.mme file or directory)")->required();
-    c->add_option("--cfc", o->cfc, "channel frequency class: 1000, 600, 180 or 60")->capture_default_str();
-    c->add_option("--channel", o->channels, "channels to filter (repeat the option; default: all)");
-    c->add_option("-o,--output", o->output, "output CSV (default: <input stem>_cfc<CFC>.csv)");
-    return {c, [o, &ctx] { return run_filter(*o, ctx); }};
+    return subcommand(app, ctx, "filter",
+                      "SAE J211 CFC filtering of channels (CSV or ISO-MME) into a CSV file", declare, run_filter);
 }
 
 }  // namespace crushpad::studies::cli

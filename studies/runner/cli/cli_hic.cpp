@@ -2,7 +2,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <memory>
 
 #include <nlohmann/json.hpp>
 
@@ -29,6 +28,19 @@ struct HicOptions {
     bool json = false;
     std::string plot;
 };
+
+// The options of crushpad hic.
+void declare(CLI::App& c, HicOptions& o) {
+    c.add_option("file", o.file, "CSV file (first column time) or ISO-MME test (.mme file or directory)")->required();
+    c.add_option("--channel", o.channel, "channel: CSV column name, or ISO-MME 16-character code or number");
+    c.add_option("--resultant", o.resultant, "three channels X,Y,Z whose resultant is used");
+    c.add_option("--unit", o.unit, "unit of the data when the file gives none (a unit in the file wins)")
+        ->check(CLI::IsMember({"g", "m/s^2"}));
+    c.add_option("--cfc", o.cfc, "SAE J211 filter class applied first: 1000, 600, 180, 60 or none")->capture_default_str();
+    c.add_option("--window", o.window, "maximum HIC window: none, 36ms (HIC36) or 15ms (HIC15)")->capture_default_str();
+    add_json_flag(c, o.json);
+    c.add_option("--plot", o.plot, "draw the trace with the HIC window to FILE.png or FILE.svg");
+}
 
 std::vector<std::string> split_commas(const std::string& text) {
     std::vector<std::string> parts;
@@ -164,18 +176,7 @@ int run_hic(const HicOptions& o, const Context& ctx) {
 }  // namespace
 
 Command add_hic(CLI::App& app, const Context& ctx) {
-    auto o = std::make_shared<HicOptions>();
-    CLI::App* c = app.add_subcommand("hic", "HIC of a head acceleration channel (CSV or ISO-MME)");
-    c->add_option("file", o->file, "CSV file (first column time) or ISO-MME test (.mme file or directory)")->required();
-    c->add_option("--channel", o->channel, "channel: CSV column name, or ISO-MME 16-character code or number");
-    c->add_option("--resultant", o->resultant, "three channels X,Y,Z whose resultant is used");
-    c->add_option("--unit", o->unit, "unit of the data when the file gives none (a unit in the file wins)")
-        ->check(CLI::IsMember({"g", "m/s^2"}));
-    c->add_option("--cfc", o->cfc, "SAE J211 filter class applied first: 1000, 600, 180, 60 or none")->capture_default_str();
-    c->add_option("--window", o->window, "maximum HIC window: none, 36ms (HIC36) or 15ms (HIC15)")->capture_default_str();
-    c->add_flag("--json", o->json, "print one JSON object");
-    c->add_option("--plot", o->plot, "draw the trace with the HIC window to FILE.png or FILE.svg");
-    return {c, [o, &ctx] { return run_hic(*o, ctx); }};
+    return subcommand(app, ctx, "hic", "HIC of a head acceleration channel (CSV or ISO-MME)", declare, run_hic);
 }
 
 }  // namespace crushpad::studies::cli

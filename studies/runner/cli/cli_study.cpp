@@ -1,7 +1,6 @@
 // crushpad run (a study file) and crushpad schema (the keys every study kind accepts).
 #include <cstdio>
 #include <fstream>
-#include <memory>
 #include <sstream>
 
 #include "studies/runner/results/atomic_file.hpp"
@@ -16,6 +15,12 @@ struct RunOptions {
     std::string study;
     std::string out;
 };
+
+// The options of crushpad run.
+void declare(CLI::App& c, RunOptions& o) {
+    c.add_option("study", o.study, "the study file, e.g. studies/crush_chart.toml")->required();
+    c.add_option("--out", o.out, "result directory (default: results/<study name>)");
+}
 
 int run_study(const RunOptions& o, const Context& ctx) {
     const StudyFile study = load_study(o.study);
@@ -41,6 +46,13 @@ struct SchemaOptions {
     bool markdown = false;
     std::string update;
 };
+
+// The options of crushpad schema.
+void declare(CLI::App& c, SchemaOptions& o) {
+    c.add_option("kind", o.kind, "only this study kind");
+    c.add_flag("--markdown", o.markdown, "print the Markdown key tables of studies/README.md");
+    c.add_option("--update", o.update, "rewrite the generated key reference inside this README");
+}
 
 std::string plain_text(const Schema& schema, const std::string& prefix = "") {
     std::string out;
@@ -95,20 +107,12 @@ int run_schema(const SchemaOptions& o, const Context& ctx) {
 }  // namespace
 
 Command add_run(CLI::App& app, const Context& ctx) {
-    auto o = std::make_shared<RunOptions>();
-    CLI::App* c = app.add_subcommand("run", "run a study file (TOML); results go to results/<study name>/");
-    c->add_option("study", o->study, "the study file, e.g. studies/crush_chart.toml")->required();
-    c->add_option("--out", o->out, "result directory (default: results/<study name>)");
-    return {c, [o, &ctx] { return run_study(*o, ctx); }};
+    return subcommand(app, ctx, "run", "run a study file (TOML); results go to results/<study name>/", declare, run_study);
 }
 
 Command add_schema(CLI::App& app, const Context& ctx) {
-    auto o = std::make_shared<SchemaOptions>();
-    CLI::App* c = app.add_subcommand("schema", "the keys of study files: type, unit, default, valid range, meaning");
-    c->add_option("kind", o->kind, "only this study kind");
-    c->add_flag("--markdown", o->markdown, "print the Markdown key tables of studies/README.md");
-    c->add_option("--update", o->update, "rewrite the generated key reference inside this README");
-    return {c, [o, &ctx] { return run_schema(*o, ctx); }};
+    return subcommand(app, ctx, "schema",
+                      "the keys of study files: type, unit, default, valid range, meaning", declare, run_schema);
 }
 
 }  // namespace crushpad::studies::cli

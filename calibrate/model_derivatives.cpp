@@ -3,17 +3,23 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/enum_names.hpp"
 #include "core/error.hpp"
 
 namespace crushpad::calibrate {
 
+namespace {
+
+constexpr core::EnumName<DerivativeMethod> derivative_method_texts[] = {
+    {DerivativeMethod::Exact, "exact (the model's own derivatives)"},
+    {DerivativeMethod::CentralDifference, "central differences"},
+    {DerivativeMethod::OneSidedDifference, "one-sided differences (at a bound of its valid range)"}};
+
+}  // namespace
+
+// The table's names are string literals, so their data() ends in a NUL.
 const char* derivative_method_text(DerivativeMethod method) {
-    switch (method) {
-        case DerivativeMethod::Exact: return "exact (the model's own derivatives)";
-        case DerivativeMethod::CentralDifference: return "central differences";
-        case DerivativeMethod::OneSidedDifference: return "one-sided differences (at a bound of its valid range)";
-    }
-    return "";
+    return core::enum_name(derivative_method_texts, method, "").data();
 }
 
 namespace {

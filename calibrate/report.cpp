@@ -6,6 +6,7 @@
 
 #include "core/chart.hpp"
 #include "core/chart_series.hpp"
+#include "core/enum_names.hpp"
 #include "core/error.hpp"
 #include "core/parameters.hpp"
 
@@ -29,14 +30,10 @@ std::string file_safe(std::string s) {
     return s;
 }
 
-const char* kind_text(TargetKind k) {
-    switch (k) {
-        case TargetKind::Response: return "response";
-        case TargetKind::Peak: return "peak";
-        case TargetKind::Hic: return "HIC";
-    }
-    return "";
-}
+constexpr core::EnumName<TargetKind> target_kind_texts[] = {
+    {TargetKind::Response, "response"}, {TargetKind::Peak, "peak"}, {TargetKind::Hic, "HIC"}};
+
+std::string_view kind_text(TargetKind k) { return core::enum_name(target_kind_texts, k, ""); }
 
 void channel_table(std::ostringstream& md, const std::vector<ExperimentReport>& list,
                    const std::vector<std::filesystem::path>& charts, std::size_t& chart, const std::filesystem::path& target_chart) {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/enum_names.hpp"
 #include "core/parameter_table.hpp"
 
 namespace crushpad::core {
@@ -64,20 +65,21 @@ std::string bound_text(const ParameterInfo& k) {
 
 }  // namespace
 
-std::string type_name(ValueType type) {
-    switch (type) {
-        case ValueType::Number: return "number";
-        case ValueType::Integer: return "integer";
-        case ValueType::Bool: return "boolean";
-        case ValueType::String: return "string";
-        case ValueType::Quantity: return "quantity";
-        case ValueType::Numbers: return "array of numbers";
-        case ValueType::Strings: return "array of strings";
-        case ValueType::Quantities: return "array of quantities";
-        case ValueType::Tables: return "array of tables";
-    }
-    return "?";
-}
+namespace {
+constexpr EnumName<ValueType> type_names[] = {
+    {ValueType::Number, "number"},
+    {ValueType::Integer, "integer"},
+    {ValueType::Bool, "boolean"},
+    {ValueType::String, "string"},
+    {ValueType::Quantity, "quantity"},
+    {ValueType::Numbers, "array of numbers"},
+    {ValueType::Strings, "array of strings"},
+    {ValueType::Quantities, "array of quantities"},
+    {ValueType::Tables, "array of tables"},
+};
+}  // namespace
+
+std::string type_name(ValueType type) { return std::string(enum_name(type_names, type)); }
 
 ParameterInfo& ParameterInfo::default_toml(std::string literal) {
     default_literal = std::move(literal);

@@ -2,29 +2,27 @@
 
 #include <algorithm>
 #include <numeric>
+#include <optional>
 
+#include "core/enum_names.hpp"
 #include "core/error.hpp"
 
 namespace crushpad::doe {
 
+namespace {
+constexpr core::EnumName<PolynomialOrder> order_names[] = {{PolynomialOrder::Linear, "linear"},
+                                                           {PolynomialOrder::Interaction, "interaction"},
+                                                           {PolynomialOrder::Quadratic, "quadratic"},
+                                                           {PolynomialOrder::Cubic, "cubic"}};
+}  // namespace
+
 PolynomialOrder polynomial_order(const std::string& name) {
-    if (name == "linear") return PolynomialOrder::Linear;
-    if (name == "interaction") return PolynomialOrder::Interaction;
-    if (name == "quadratic") return PolynomialOrder::Quadratic;
-    if (name == "cubic") return PolynomialOrder::Cubic;
+    if (const std::optional<PolynomialOrder> order = core::enum_value(order_names, name)) return *order;
     throw Error("polynomial order '" + name +
                 "' is unknown; use linear, interaction, quadratic or cubic");
 }
 
-std::string to_string(PolynomialOrder order) {
-    switch (order) {
-        case PolynomialOrder::Linear: return "linear";
-        case PolynomialOrder::Interaction: return "interaction";
-        case PolynomialOrder::Quadratic: return "quadratic";
-        case PolynomialOrder::Cubic: return "cubic";
-    }
-    return "";
-}
+std::string to_string(PolynomialOrder order) { return std::string(core::enum_name(order_names, order, "")); }
 
 namespace {
 // All exponent vectors of total degree exactly `degree`, in graded lexicographic order.

@@ -2,7 +2,9 @@
 // for the seed's seats and webbings); calibration scales them ("<surface>.stiffness_scale",
 // "<belt>.stiffness_scale").
 #include <cmath>
+#include <optional>
 
+#include "core/enum_names.hpp"
 #include "core/error.hpp"
 #include "occupant/sled_spec.hpp"
 
@@ -90,23 +92,19 @@ Seat default_seat(const Dummy& dummy, const std::string& cushion) {
     return seat;
 }
 
+namespace {
+constexpr core::EnumName<RestraintKind> restraint_names[] = {{RestraintKind::None, "none"},
+                                                             {RestraintKind::LapBelt, "lap_belt"},
+                                                             {RestraintKind::FourPoint, "4_point"},
+                                                             {RestraintKind::FivePoint, "5_point"}};
+}  // namespace
+
 RestraintKind restraint_kind(const std::string& name) {
-    if (name == "none") return RestraintKind::None;
-    if (name == "lap_belt") return RestraintKind::LapBelt;
-    if (name == "4_point") return RestraintKind::FourPoint;
-    if (name == "5_point") return RestraintKind::FivePoint;
+    if (const std::optional<RestraintKind> kind = core::enum_value(restraint_names, name)) return *kind;
     throw Error("unknown restraint '" + name + "': use \"none\", \"lap_belt\", \"4_point\" or \"5_point\"");
 }
 
-std::string restraint_name(RestraintKind kind) {
-    switch (kind) {
-        case RestraintKind::None: return "none";
-        case RestraintKind::LapBelt: return "lap_belt";
-        case RestraintKind::FourPoint: return "4_point";
-        case RestraintKind::FivePoint: return "5_point";
-    }
-    return "none";
-}
+std::string restraint_name(RestraintKind kind) { return std::string(core::enum_name(restraint_names, kind, "none")); }
 
 void add_bulkhead(Seat& seat, double distance, std::optional<Table> padding) {
     if (!(distance > 0.2 && distance <= 3.0))

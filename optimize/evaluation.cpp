@@ -4,22 +4,21 @@
 #include <cmath>
 #include <limits>
 
+#include "core/enum_names.hpp"
 #include "core/error.hpp"
 #include "core/parameters.hpp"
 
 namespace crushpad::optimize {
 
-std::string to_string(Phase p) {
-    switch (p) {
-        case Phase::Start: return "start";
-        case Phase::Search: return "search";
-        case Phase::Gradient: return "gradient";
-        case Phase::Design: return "design";
-        case Phase::Confirmation: return "confirmation";
-        case Phase::Choice: return "choice";
-    }
-    return "?";
-}
+namespace {
+constexpr core::EnumName<Phase> phase_names[] = {
+    {Phase::Start, "start"}, {Phase::Search, "search"},
+    {Phase::Gradient, "gradient"}, {Phase::Design, "design"},
+    {Phase::Confirmation, "confirmation"}, {Phase::Choice, "choice"},
+};
+}  // namespace
+
+std::string to_string(Phase p) { return std::string(core::enum_name(phase_names, p)); }
 
 namespace {
 

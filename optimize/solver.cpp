@@ -1,5 +1,6 @@
 #include "optimize/solver.hpp"
 
+#include "core/enum_names.hpp"
 #include "core/error.hpp"
 #include "core/parameters.hpp"
 #include "optimize/ipopt_backend.hpp"
@@ -7,25 +8,27 @@
 
 namespace crushpad::optimize {
 
-std::string to_string(Algorithm a) {
-    switch (a) {
-        case Algorithm::Cobyla: return "cobyla";
-        case Algorithm::Slsqp: return "slsqp";
-        case Algorithm::Mma: return "mma";
-        case Algorithm::Ccsaq: return "ccsaq";
-        case Algorithm::Bobyqa: return "bobyqa";
-        case Algorithm::DirectL: return "direct_l";
-        case Algorithm::Isres: return "isres";
-        case Algorithm::Crs2: return "crs2";
-        case Algorithm::Mlsl: return "mlsl";
-        case Algorithm::Ipopt: return "ipopt";
-    }
-    return "?";
-}
+namespace {
+constexpr core::EnumName<Algorithm> algorithm_names[] = {
+    {Algorithm::Cobyla, "cobyla"},
+    {Algorithm::Slsqp, "slsqp"},
+    {Algorithm::Mma, "mma"},
+    {Algorithm::Ccsaq, "ccsaq"},
+    {Algorithm::Bobyqa, "bobyqa"},
+    {Algorithm::DirectL, "direct_l"},
+    {Algorithm::Isres, "isres"},
+    {Algorithm::Crs2, "crs2"},
+    {Algorithm::Mlsl, "mlsl"},
+    {Algorithm::Ipopt, "ipopt"},
+};
+}  // namespace
+
+std::string to_string(Algorithm a) { return std::string(core::enum_name(algorithm_names, a)); }
 
 std::vector<Algorithm> all_algorithms() {
-    return {Algorithm::Cobyla, Algorithm::Slsqp, Algorithm::Mma,  Algorithm::Ccsaq, Algorithm::Bobyqa,
-            Algorithm::DirectL, Algorithm::Isres, Algorithm::Crs2, Algorithm::Mlsl, Algorithm::Ipopt};
+    std::vector<Algorithm> all;
+    for (const core::EnumName<Algorithm>& row : algorithm_names) all.push_back(row.value);
+    return all;
 }
 
 Algorithm algorithm_from_string(const std::string& name) {

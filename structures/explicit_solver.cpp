@@ -8,7 +8,6 @@
 #include <sstream>
 
 #include <Eigen/Eigenvalues>
-#include <Eigen/QR>
 
 #include "core/error.hpp"
 #include "structures/checks.hpp"
@@ -17,15 +16,6 @@ namespace crushpad::structures {
 namespace {
 
 constexpr double lobatto_weight[3] = {1.0 / 6.0, 2.0 / 3.0, 1.0 / 6.0};
-
-// Orthonormal basis of the null space of G (n x (n - rank)).
-Eigen::MatrixXd null_space(const Eigen::MatrixXd& G, int n) {
-    if (G.rows() == 0) return Eigen::MatrixXd::Identity(n, n);
-    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(G.transpose());
-    const int rank = static_cast<int>(qr.rank());
-    const Eigen::MatrixXd Q = qr.householderQ() * Eigen::MatrixXd::Identity(n, n);
-    return Q.rightCols(n - rank);
-}
 
 std::string dof_owner(const Model& m, int dof) {
     for (std::size_t n = 0; n < m.x0.size(); ++n) {
@@ -78,15 +68,10 @@ double stable_time_step(const Model& m) {
     check_mass(m);
     const int n = m.dof_count;
     if (n == 0) return std::numeric_limits<double>::infinity();
-    State st = initial_state(m);
-    Evaluation ev;
-    evaluate_internal(m, st.q, st, true, ev);
-    Eigen::VectorXd g;
-    Eigen::MatrixXd G;
-    evaluate_constraints(m, st.q, g, &G);
-    const Eigen::MatrixXd N = null_space(G, n);
+    const RestLinearisation rest = linearise_at_rest(m);
+    const Eigen::MatrixXd& N = rest.null_space;
     if (N.cols() == 0) return std::numeric_limits<double>::infinity();
-    const Eigen::MatrixXd K = N.transpose() * (0.5 * (ev.tangent + ev.tangent.transpose())) * N;
+    const Eigen::MatrixXd& K = rest.stiffness;
     const Eigen::MatrixXd M = N.transpose() * m.mass_matrix * N;
     Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(K, M, Eigen::EigenvaluesOnly);
     if (es.info() != Eigen::Success) throw Error("stable_time_step: the mass matrix restricted to the constraints is not positive definite");

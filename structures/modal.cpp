@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include <Eigen/Eigenvalues>
-#include <Eigen/QR>
 
 #include "core/error.hpp"
 #include "core/units.hpp"
@@ -58,20 +57,9 @@ Eigen::MatrixXd mass_matrix(const Model& m, MassKind kind) {
 
 ModalResult natural_frequencies(const Model& m, int count, MassKind kind) {
     if (count < 1) detail::refuse("natural_frequencies.count", count, "", ">= 1");
-    const int n = m.dof_count;
-    State st = initial_state(m);
-    Evaluation ev;
-    evaluate_internal(m, st.q, st, true, ev);
-    Eigen::VectorXd g;
-    Eigen::MatrixXd G;
-    evaluate_constraints(m, st.q, g, &G);
-    Eigen::MatrixXd N = Eigen::MatrixXd::Identity(n, n);
-    if (G.rows() > 0) {
-        Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(G.transpose());
-        const Eigen::MatrixXd Q = qr.householderQ() * Eigen::MatrixXd::Identity(n, n);
-        N = Q.rightCols(n - static_cast<int>(qr.rank()));
-    }
-    const Eigen::MatrixXd K = N.transpose() * (0.5 * (ev.tangent + ev.tangent.transpose())) * N;
+    const RestLinearisation rest = linearise_at_rest(m);
+    const Eigen::MatrixXd& N = rest.null_space;
+    const Eigen::MatrixXd& K = rest.stiffness;
     const Eigen::MatrixXd M = N.transpose() * mass_matrix(m, kind) * N;
     Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(K, M, Eigen::EigenvaluesOnly);
     if (es.info() != Eigen::Success) throw Error("natural_frequencies: the mass is singular on a free dof (a node without mass?)");

@@ -8,6 +8,8 @@
 #include <numeric>
 #include <sstream>
 
+#include <Eigen/QR>
+
 #include "core/enum_names.hpp"
 #include "core/error.hpp"
 #include "structures/checks.hpp"
@@ -114,6 +116,28 @@ State initial_state(const Model& m) {
     s.springs.assign(m.springs.size(), PlasticState1D{});
     s.springs_trial = s.springs;
     return s;
+}
+
+RestLinearisation linearise_at_rest(const Model& m) {
+    const int n = m.dof_count;
+    State st = initial_state(m);
+    Evaluation ev;
+    evaluate_internal(m, st.q, st, true, ev);
+    Eigen::VectorXd g;
+    Eigen::MatrixXd G;
+    evaluate_constraints(m, st.q, g, &G);
+    RestLinearisation r;
+    if (G.rows() == 0) {
+        r.null_space = Eigen::MatrixXd::Identity(n, n);
+    } else {
+        Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(G.transpose());
+        const int rank = static_cast<int>(qr.rank());
+        const Eigen::MatrixXd Q = qr.householderQ() * Eigen::MatrixXd::Identity(n, n);
+        r.null_space = Q.rightCols(n - rank);
+    }
+    const Eigen::MatrixXd& N = r.null_space;
+    r.stiffness = N.transpose() * (0.5 * (ev.tangent + ev.tangent.transpose())) * N;
+    return r;
 }
 
 double angle_of(const Model& m, const AngleRef& ref, const Eigen::VectorXd& q) {

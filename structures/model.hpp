@@ -178,6 +178,14 @@ void evaluate_constraints(const Model& model, const Eigen::VectorXd& q, Eigen::V
                           Eigen::MatrixXd* jacobian, const Eigen::VectorXd* lambda = nullptr,
                           Eigen::MatrixXd* hessian_sum = nullptr);
 
+/// The model linearised at rest on the null space of its constraints: what the stable time step
+/// and the natural frequencies are computed on.
+struct RestLinearisation {
+    Eigen::MatrixXd null_space;  ///< orthonormal basis N of the null space of G (n x (n - rank G))
+    Eigen::MatrixXd stiffness;   ///< N' (K + K') / 2 N, K the tangent at rest
+};
+RestLinearisation linearise_at_rest(const Model& model);
+
 /// Applied nodal loads, each scaled by factor(load) (statics: the load factor; dynamics: the
 /// history at t). Moments on rigid-link chords depend on q: their stiffness goes to `tangent`.
 void applied_loads(const Model& model, const Eigen::VectorXd& q, const std::vector<double>& factors,

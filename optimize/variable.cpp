@@ -18,13 +18,8 @@ Variable Variable::continuous(std::string key, double lower, double upper, Scali
 }
 
 Variable Variable::integer(std::string key, int lower, int upper) {
-    Variable v;
-    v.name = key;
-    v.key = std::move(key);
+    Variable v = continuous(std::move(key), lower, upper, Scaling::Linear);
     v.kind = VariableKind::Integer;
-    v.lower = lower;
-    v.upper = upper;
-    v.scaling = Scaling::Linear;
     return v;
 }
 

@@ -7,23 +7,25 @@
 
 namespace crushpad::doe {
 
-double Case::value(const std::string& name) const {
-    for (const auto& [n, v] : values)
+namespace {
+
+// The value of factor `name` among a case's (name, value) pairs; Error naming the case and
+// listing the names it has.
+template <class V>
+const V& factor_value(const std::vector<std::pair<std::string, V>>& list, const std::string& name, int index,
+                      const char* what) {
+    for (const auto& [n, v] : list)
         if (n == name) return v;
     std::string known;
-    for (const auto& [n, v] : values) known += (known.empty() ? "" : ", ") + n;
-    throw Error("case " + std::to_string(index) + " has no numeric factor '" + name +
-                "' (it has: " + known + ")");
+    for (const auto& [n, v] : list) known += (known.empty() ? "" : ", ") + n;
+    throw Error("case " + std::to_string(index) + " has no " + what + " factor '" + name + "' (it has: " + known + ")");
 }
 
-const std::string& Case::choice(const std::string& name) const {
-    for (const auto& [n, c] : choices)
-        if (n == name) return c;
-    std::string known;
-    for (const auto& [n, c] : choices) known += (known.empty() ? "" : ", ") + n;
-    throw Error("case " + std::to_string(index) + " has no categorical factor '" + name +
-                "' (it has: " + known + ")");
-}
+}  // namespace
+
+double Case::value(const std::string& name) const { return factor_value(values, name, index, "numeric"); }
+
+const std::string& Case::choice(const std::string& name) const { return factor_value(choices, name, index, "categorical"); }
 
 Case Design::case_at(int row) const {
     Case c;

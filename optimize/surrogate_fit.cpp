@@ -51,6 +51,21 @@ Eigen::VectorXd continuous_x(const Problem& problem, const Evaluation& e) {
     return x;
 }
 
+// Training data over `space`: one row of xs and one value of ys per run.
+doe::TrainingData training_data(const doe::InputSpace& space, const std::string& response, const std::vector<Eigen::VectorXd>& xs,
+                                const std::vector<double>& ys) {
+    doe::TrainingData data;
+    data.space = space;
+    data.response = response;
+    data.x.resize(static_cast<Eigen::Index>(xs.size()), space.size());
+    data.y.resize(static_cast<Eigen::Index>(ys.size()));
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+        data.x.row(static_cast<Eigen::Index>(i)) = xs[i].transpose();
+        data.y(static_cast<Eigen::Index>(i)) = ys[i];
+    }
+    return data;
+}
+
 // Best candidate by cross-validated RMSE; Error naming the response when none can be fitted.
 std::pair<std::shared_ptr<const doe::Surrogate>, double> fit_one(const doe::TrainingData& data, const FitSpec& spec,
                                                                  const std::string& what) {
@@ -71,7 +86,6 @@ SurrogateFit fit_surrogates(const Problem& problem, const std::vector<const Eval
     std::vector<const Evaluation*> in;
     for (const Evaluation* e : evaluations)
         if (inside(space, continuous_x(problem, *e))) in.push_back(e);
-    const int d = space.size();
     for (const auto& [c, name] : needed_responses(problem)) {
         std::vector<Eigen::VectorXd> xs;
         std::vector<double> ys;
@@ -82,15 +96,7 @@ SurrogateFit fit_surrogates(const Problem& problem, const std::vector<const Eval
             xs.push_back(continuous_x(problem, *e));
             ys.push_back(y);
         }
-        doe::TrainingData data;
-        data.space = space;
-        data.response = name;
-        data.x.resize(static_cast<Eigen::Index>(xs.size()), d);
-        data.y.resize(static_cast<Eigen::Index>(ys.size()));
-        for (std::size_t i = 0; i < xs.size(); ++i) {
-            data.x.row(static_cast<Eigen::Index>(i)) = xs[i].transpose();
-            data.y(static_cast<Eigen::Index>(i)) = ys[i];
-        }
+        const doe::TrainingData data = training_data(space, name, xs, ys);
         const std::string what = "'" + name + "' (load case '" + problem.load_cases()[c].name + "')";
         auto [surface, rmse] = fit_one(data, spec, what);
         fit.responses.push_back({c, name, surface, rmse});
@@ -99,15 +105,13 @@ SurrogateFit fit_surrogates(const Problem& problem, const std::vector<const Eval
     int invalid = 0;
     for (const Evaluation* e : in) invalid += e->valid ? 0 : 1;
     if (invalid > 0 && invalid < static_cast<int>(in.size())) {
-        doe::TrainingData data;
-        data.space = space;
-        data.response = invalid_region_response;
-        data.x.resize(static_cast<Eigen::Index>(in.size()), d);
-        data.y.resize(static_cast<Eigen::Index>(in.size()));
-        for (std::size_t i = 0; i < in.size(); ++i) {
-            data.x.row(static_cast<Eigen::Index>(i)) = continuous_x(problem, *in[i]).transpose();
-            data.y(static_cast<Eigen::Index>(i)) = in[i]->valid ? -1.0 : 1.0;
+        std::vector<Eigen::VectorXd> xs;
+        std::vector<double> ys;
+        for (const Evaluation* e : in) {
+            xs.push_back(continuous_x(problem, *e));
+            ys.push_back(e->valid ? -1.0 : 1.0);
         }
+        const doe::TrainingData data = training_data(space, invalid_region_response, xs, ys);
         try {
             fit.invalid_region = doe::fit_surrogate(data, spec.invalid_region);
         } catch (const std::exception& e) {

@@ -8,6 +8,20 @@
 
 namespace crushpad::occupant {
 
+namespace lumbar_detail {
+// Adds an element's end forces to the (x, z, rotation) slots f[0..5] of its two nodes: -(fx, fz)
+// and m1 at its first node, +(fx, fz) and m2 at its second.
+template <class S>
+void add_end_forces(S* f, const S& fx, const S& fz, const S& m1, const S& m2) {
+    f[0] -= fx;
+    f[1] -= fz;
+    f[2] += m1;
+    f[3] += fx;
+    f[4] += fz;
+    f[5] += m2;
+}
+}  // namespace lumbar_detail
+
 template <class T>
 LumbarColumn<T>::LumbarColumn(const LumbarColumnGeometry& geometry,
                               const LumbarColumnProperties<T>& p, const LumbarColumnOptions& options)
@@ -137,14 +151,8 @@ void LumbarColumn<T>::assemble(const lumbar_detail::Derived<S>& d, lumbar_detail
         const S shear = (m1 + m2) * inv_l;
         const S zx = k.s, zz = -k.c;
         const S fx = axial * k.c + shear * zx, fz = axial * k.s + shear * zz;
-        S* f = w.force + 3 * e;
+        lumbar_detail::add_end_forces(w.force + 3 * e, fx, fz, m1, m2);
         S* g = w.grad + 3 * e;
-        f[0] -= fx;
-        f[1] -= fz;
-        f[2] += m1;
-        f[3] += fx;
-        f[4] += fz;
-        f[5] += m2;
         g[0] -= k.c;
         g[1] -= k.s;
         g[3] += k.c;
@@ -252,13 +260,7 @@ void LumbarColumn<T>::viscous_forces(const lumbar_detail::Derived<S>& d, lumbar_
         const S m2 = d.time * (d.kb12 * th1 + d.kb11 * th2);
         const S shear = (m1 + m2) * inv_l;
         const S fx = nv * k.c + shear * k.s, fz = nv * k.s - shear * k.c;
-        S* f = w.viscous + 3 * e;
-        f[0] -= fx;
-        f[1] -= fz;
-        f[2] += m1;
-        f[3] += fx;
-        f[4] += fz;
-        f[5] += m2;
+        lumbar_detail::add_end_forces(w.viscous + 3 * e, fx, fz, m1, m2);
     }
 }
 

@@ -315,12 +315,9 @@ double gsi(const TimeSeries& acceleration_g) {
         throw Error("gsi: channel '" + acceleration_g.name + "' is in '" + acceleration_g.unit +
                     "'; GSI needs acceleration in g");
     }
+    require_channel_samples(acceleration_g, "gsi");
     const auto& t = acceleration_g.t;
     const auto& a = acceleration_g.y;
-    if (t.size() != a.size() || t.size() < 2) {
-        throw Error("gsi: channel '" + acceleration_g.name +
-                    "' needs at least 2 samples with one time each");
-    }
     double sum = 0.0;
     double previous = std::pow(std::abs(a[0]), 2.5);
     for (std::size_t k = 1; k < a.size(); ++k) {

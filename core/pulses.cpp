@@ -108,12 +108,9 @@ PulseCheck check_pulse(const TimeSeries& measured, const SledPulse& required,
         throw Error("check_pulse: channel '" + measured.name + "' is in '" + measured.unit +
                     "'; a sled pulse must be in g or m/s^2");
     }
+    require_channel_samples(measured, "check_pulse");
     const auto& t = measured.t;
     const auto& y = measured.y;
-    if (t.size() != y.size() || t.size() < 2) {
-        throw Error("check_pulse: channel '" + measured.name +
-                    "' needs at least 2 samples with one time each");
-    }
     if (!(onset_threshold_g > 0.0)) {
         throw Error("check_pulse: onset_threshold_g must be > 0 g");
     }

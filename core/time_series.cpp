@@ -204,4 +204,9 @@ TimeSeries resultant(const std::vector<TimeSeries>& components, std::string name
     return TimeSeries(std::move(name), first.unit, first.t, std::move(sum));
 }
 
+void require_channel_samples(const TimeSeries& channel, const std::string& who) {
+    if (channel.t.size() != channel.y.size() || channel.t.size() < 2)
+        throw Error(who + ": channel '" + channel.name + "' needs at least 2 samples with one time each");
+}
+
 }  // namespace crushpad::core

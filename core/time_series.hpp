@@ -47,6 +47,10 @@ public:
     double min() const;
 };
 
+/// The input check of a criterion computed on a channel: Error "<who>: channel '<name>' needs at
+/// least 2 samples with one time each" unless it has two samples or more and a time for each.
+void require_channel_samples(const TimeSeries& channel, const std::string& who);
+
 /// sqrt(x^2 + y^2 + z^2) sample by sample; the three must share their time base and unit (Error
 /// otherwise). The result takes the unit of the components.
 TimeSeries resultant(const TimeSeries& x, const TimeSeries& y, const TimeSeries& z,

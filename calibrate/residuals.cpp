@@ -27,11 +27,6 @@ std::string list(const std::vector<std::string>& names) {
     return s.empty() ? "none" : s;
 }
 
-std::string suggestion(const std::string& word, const std::vector<std::string>& names) {
-    const std::string near = core::nearest(word, names);
-    return near.empty() ? std::string() : "; did you mean '" + near + "'?";
-}
-
 std::vector<std::string> history_names(const core::ModelOutput& out) {
     std::vector<std::string> names;
     for (const core::TimeSeries& h : out.histories) names.push_back(h.name);
@@ -43,7 +38,7 @@ const core::TimeSeries& find_history(const core::ModelOutput& out, const std::st
     for (const core::TimeSeries& h : out.histories)
         if (h.name == name) return h;
     const std::vector<std::string> names = history_names(out);
-    throw InputError(place, where + ": the model gives no history '" + name + "'" + suggestion(name, names) + "; its histories: " + list(names));
+    throw InputError(place, where + ": the model gives no history '" + name + "'" + core::did_you_mean(name, names) + "; its histories: " + list(names));
 }
 
 // The sample interval of a (nominally uniform) record.
@@ -263,7 +258,7 @@ PreparedTarget prepare_target(const ScalarTarget& t, const core::ModelOutput& ou
         if (it == responses.end()) {
             std::vector<std::string> names;
             for (const core::ResponseInfo& r : responses) names.push_back(r.name);
-            throw InputError(here("response"), at + ": the model has no response '" + t.response + "'" + suggestion(t.response, names) +
+            throw InputError(here("response"), at + ": the model has no response '" + t.response + "'" + core::did_you_mean(t.response, names) +
                         "; its responses: " + list(names));
         }
         if (!out.scalars.count(t.response)) throw InputError(here("response"), at + ": the model run gave no value of response '" + t.response + "'");

@@ -47,8 +47,7 @@ std::size_t ParameterSet::index(const std::string& name) const {
         if (("," + elements + ",").find("," + e + ",") == std::string::npos && (", " + elements + ",").find(", " + e + ",") == std::string::npos)
             elements += (elements.empty() ? "" : ", ") + e;
     }
-    const std::string near = nearest(name, names);
-    throw ParameterError(name, "unknown model parameter" + (near.empty() ? std::string() : "; did you mean '" + near + "'?") +
+    throw ParameterError(name, "unknown model parameter" + did_you_mean(name, names) +
                                    (same.empty() ? "; known elements: " + elements : "; parameters of '" + element + "': " + same));
 }
 

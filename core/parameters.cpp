@@ -227,6 +227,11 @@ std::string nearest(std::string_view word, const std::vector<std::string>& candi
     return best_distance <= std::max<std::size_t>(2, longer / 4) && 2 * best_distance < longer ? best : "";
 }
 
+std::string did_you_mean(std::string_view word, const std::vector<std::string>& candidates) {
+    const std::string near = nearest(word, candidates);
+    return near.empty() ? std::string() : "; did you mean '" + near + "'?";
+}
+
 
 ParameterInfo& ParameterInfo::make_required() {
     optional = false;
@@ -359,9 +364,7 @@ std::string default_literal_of(const ParameterInfo& info, const ParameterValue& 
 }
 
 ParameterError unknown_key(std::string_view key, const std::vector<std::string>& known) {
-    const std::string near = nearest(key, known);
-    return ParameterError(std::string(key), "is not a key of the model" +
-                                                (near.empty() ? std::string() : "; did you mean '" + near + "'?"));
+    return ParameterError(std::string(key), "is not a key of the model" + did_you_mean(key, known));
 }
 
 }  // namespace crushpad::core

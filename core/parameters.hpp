@@ -156,6 +156,9 @@ private:
 std::size_t edit_distance(std::string_view a, std::string_view b);
 /// The candidate nearest to `word` when it is close enough to be a plausible typo, else "".
 std::string nearest(std::string_view word, const std::vector<std::string>& candidates);
+/// The suggestion of an "unknown name" message: "; did you mean 'x'?" with x = nearest(word,
+/// candidates), or "" when none is close.
+std::string did_you_mean(std::string_view word, const std::vector<std::string>& candidates);
 
 /// A choice as compared: lower case, without spaces ("36 MS" -> "36ms").
 std::string canonical_choice(std::string_view text);

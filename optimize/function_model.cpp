@@ -79,19 +79,15 @@ core::ParameterInfo FunctionModel::parameter(const std::string& key) const {
                 info.choices = p.choices;
                 return info;
             }
-            info.type = core::ValueType::Number;
-            info.lower = core::Bound{p.lower, true};
-            info.upper = core::Bound{p.upper, true};
+            info.at_least(p.lower).at_most(p.upper);
             info.log_scale = p.log;
             return info;
         }
         known.push_back(p.key);
     }
-    const std::string near = core::nearest(key, known);
     std::string list;
     for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-    throw core::ParameterError(key, "unknown parameter of '" + label_ + "'" + (near.empty() ? "" : "; did you mean '" + near + "'?") +
-                                        " (parameters: " + list + ")");
+    throw core::ParameterError(key, "unknown parameter of '" + label_ + "'" + core::did_you_mean(key, known) + " (parameters: " + list + ")");
 }
 
 std::vector<std::pair<std::string, core::ParameterInfo>> FunctionModel::parameters() const {

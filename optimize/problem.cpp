@@ -30,9 +30,8 @@ void require_response(const core::Model& m, const std::string& name, const std::
         if (r.name == name) return;
         names.push_back(r.name);
     }
-    const std::string near = core::nearest(name, names);
     throw Error("optimize: " + user + " uses response '" + name + "', which the " + m.kind() + " model '" + m.label() +
-                "' does not give" + (near.empty() ? "" : "; did you mean '" + near + "'?") + " (it gives: " + join(names) + ")");
+                "' does not give" + core::did_you_mean(name, names) + " (it gives: " + join(names) + ")");
 }
 
 std::optional<core::ResponseInfo> find_response(const core::Model& m, const std::string& name) {
@@ -242,9 +241,7 @@ std::vector<std::size_t> Problem::case_indices(const std::vector<std::string>& n
     for (const std::string& n : names) {
         const auto it = std::find(known.begin(), known.end(), n);
         if (it == known.end()) {
-            const std::string near = core::nearest(n, known);
-            throw Error("optimize: no load case '" + n + "'" + (near.empty() ? "" : "; did you mean '" + near + "'?") +
-                        " (load cases: " + join(known) + ")");
+            throw Error("optimize: no load case '" + n + "'" + core::did_you_mean(n, known) + " (load cases: " + join(known) + ")");
         }
         out.push_back(static_cast<std::size_t>(it - known.begin()));
     }
@@ -257,9 +254,7 @@ std::size_t Problem::variable_index(const std::string& name) const {
         if (variables_[i].name == name) return i;
         names.push_back(variables_[i].name);
     }
-    const std::string near = core::nearest(name, names);
-    throw Error("optimize: no variable '" + name + "'" + (near.empty() ? "" : "; did you mean '" + near + "'?") +
-                " (variables: " + join(names) + ")");
+    throw Error("optimize: no variable '" + name + "'" + core::did_you_mean(name, names) + " (variables: " + join(names) + ")");
 }
 
 std::vector<std::size_t> Problem::continuous_variables() const {

@@ -39,8 +39,8 @@ Algorithm algorithm_from_string(const std::string& name) {
     }
     std::string list;
     for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-    const std::string near = core::nearest(core::canonical_choice(name), names);
-    throw Error("optimize: unknown algorithm '" + name + "'" + (near.empty() ? "" : "; did you mean '" + near + "'?") + " (algorithms: " + list + ")");
+    throw Error("optimize: unknown algorithm '" + name + "'" + core::did_you_mean(core::canonical_choice(name), names) +
+                " (algorithms: " + list + ")");
 }
 
 bool needs_gradients(Algorithm a) { return a == Algorithm::Slsqp || a == Algorithm::Mma || a == Algorithm::Ccsaq || a == Algorithm::Ipopt; }

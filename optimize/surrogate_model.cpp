@@ -31,20 +31,16 @@ core::ParameterInfo SurrogateModel::parameter(const std::string& key) const {
         if (v.name == key) {
             core::ParameterInfo info;
             info.path = key;
-            info.type = core::ValueType::Number;
-            info.lower = core::Bound{v.lo, true};
-            info.upper = core::Bound{v.hi, true};
-            info.log_scale = v.log;
             info.doc = "input of the fitted surface (" + v.unit + ")";
+            info.at_least(v.lo).at_most(v.hi);
+            info.log_scale = v.log;
             return info;
         }
         names.push_back(v.name);
     }
-    const std::string near = core::nearest(key, names);
     std::string list;
     for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-    throw core::ParameterError(key, "not an input of the surrogate '" + label_ + "'" + (near.empty() ? "" : "; did you mean '" + near + "'?") +
-                                        " (inputs: " + list + ")");
+    throw core::ParameterError(key, "not an input of the surrogate '" + label_ + "'" + core::did_you_mean(key, names) + " (inputs: " + list + ")");
 }
 
 std::vector<std::pair<std::string, core::ParameterInfo>> SurrogateModel::parameters() const {

@@ -14,11 +14,7 @@ namespace crushpad::calibrate {
 
 namespace {
 
-std::string num(double v) {
-    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-    if (std::isnan(v)) return "-";
-    return core::message_number(v);
-}
+std::string num(double v) { return core::table_number(v); }
 
 std::string pct(double v) { return std::isfinite(v) ? core::message_number(100.0 * v) + "%" : "-"; }
 

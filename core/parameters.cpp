@@ -335,6 +335,12 @@ std::string message_number(double v) {
     return out.str();
 }
 
+std::string table_number(double v) {
+    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+    if (std::isnan(v)) return "-";
+    return message_number(v);
+}
+
 std::string shortest_number(double v) { return shortest(v); }
 
 std::string default_literal_of(const ParameterInfo& info, const ParameterValue& value) {

@@ -165,6 +165,8 @@ std::string canonical_choice(std::string_view text);
 
 /// A number as messages print it (6 significant digits: "0.5", "1.2e+07").
 std::string message_number(double v);
+/// A number as report tables print it: message_number, "inf" or "-inf", and "-" for NaN (no value).
+std::string table_number(double v);
 /// The shortest text that reads back as v, plain decimals for everyday magnitudes ("100000").
 std::string shortest_number(double v);
 

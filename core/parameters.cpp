@@ -8,6 +8,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/enum_names.hpp"
 #include "core/parameter_table.hpp"
 
 namespace crushpad::core {
@@ -64,20 +65,21 @@ std::string bound_text(const ParameterInfo& k) {
 
 }  // namespace
 
-std::string type_name(ValueType type) {
-    switch (type) {
-        case ValueType::Number: return "number";
-        case ValueType::Integer: return "integer";
-        case ValueType::Bool: return "boolean";
-        case ValueType::String: return "string";
-        case ValueType::Quantity: return "quantity";
-        case ValueType::Numbers: return "array of numbers";
-        case ValueType::Strings: return "array of strings";
-        case ValueType::Quantities: return "array of quantities";
-        case ValueType::Tables: return "array of tables";
-    }
-    return "?";
-}
+namespace {
+constexpr EnumName<ValueType> type_names[] = {
+    {ValueType::Number, "number"},
+    {ValueType::Integer, "integer"},
+    {ValueType::Bool, "boolean"},
+    {ValueType::String, "string"},
+    {ValueType::Quantity, "quantity"},
+    {ValueType::Numbers, "array of numbers"},
+    {ValueType::Strings, "array of strings"},
+    {ValueType::Quantities, "array of quantities"},
+    {ValueType::Tables, "array of tables"},
+};
+}  // namespace
+
+std::string type_name(ValueType type) { return std::string(enum_name(type_names, type)); }
 
 ParameterInfo& ParameterInfo::default_toml(std::string literal) {
     default_literal = std::move(literal);
@@ -225,6 +227,11 @@ std::string nearest(std::string_view word, const std::vector<std::string>& candi
     return best_distance <= std::max<std::size_t>(2, longer / 4) && 2 * best_distance < longer ? best : "";
 }
 
+std::string did_you_mean(std::string_view word, const std::vector<std::string>& candidates) {
+    const std::string near = nearest(word, candidates);
+    return near.empty() ? std::string() : "; did you mean '" + near + "'?";
+}
+
 
 ParameterInfo& ParameterInfo::make_required() {
     optional = false;
@@ -328,6 +335,12 @@ std::string message_number(double v) {
     return out.str();
 }
 
+std::string table_number(double v) {
+    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+    if (std::isnan(v)) return "-";
+    return message_number(v);
+}
+
 std::string shortest_number(double v) { return shortest(v); }
 
 std::string default_literal_of(const ParameterInfo& info, const ParameterValue& value) {
@@ -357,9 +370,7 @@ std::string default_literal_of(const ParameterInfo& info, const ParameterValue& 
 }
 
 ParameterError unknown_key(std::string_view key, const std::vector<std::string>& known) {
-    const std::string near = nearest(key, known);
-    return ParameterError(std::string(key), "is not a key of the model" +
-                                                (near.empty() ? std::string() : "; did you mean '" + near + "'?"));
+    return ParameterError(std::string(key), "is not a key of the model" + did_you_mean(key, known));
 }
 
 }  // namespace crushpad::core

@@ -136,9 +136,20 @@ TEST(DoeTrust, InvalidCasesAreCountedNotFittedAndTheConfirmedMinimumLeads) {
     // The mesh check ran there, not at the box centre.
     EXPECT_EQ(summary["mesh_check"]["at"], best["at"]);
     EXPECT_EQ(summary["mesh_check"]["where"].get<std::string>().rfind("the best confirmed minimum", 0), 0u);
+    // Its verdict on the fitted response: the relative change against mesh_check.tolerance (10%),
+    // said in the lead line either way.
+    const auto& mesh = summary["mesh_check"];
+    EXPECT_EQ(mesh["response"], "hic");
+    const double on_model = mesh["model_mesh"]["hic"], on_changed = mesh["changed_mesh"]["hic"];
+    EXPECT_NEAR(mesh["change"].get<double>(), (on_changed - on_model) / on_model, 1e-12);
+    const bool converged = std::abs(mesh["change"].get<double>()) <= 0.1 && mesh["model_mesh_quality"] == "valid" &&
+                           mesh["changed_mesh_quality"] == "valid";
+    EXPECT_EQ(mesh["converged"].get<bool>(), converged);
     // Console and report lead with the confirmed value; a prediction says it is one.
     ASSERT_FALSE(outcome.lines.empty());
     EXPECT_EQ(outcome.lines[0].rfind("hic: best confirmed ", 0), 0u) << outcome.lines[0];
+    EXPECT_NE(outcome.lines[0].find(converged ? "(mesh-converged: " : "(NOT mesh-converged: "), std::string::npos)
+        << outcome.lines[0];
     const std::string report = read_text(dir.path() / "out" / "report.md");
     const auto result = report.find("## Result"), confirmed = report.find("best confirmed");
     ASSERT_NE(result, std::string::npos);

@@ -96,14 +96,20 @@ Schema doe_schema() {
         .default_value(0.1)
         .at_least(0.0)
         .at_most(1.0);
-    s.strings("mesh_check.keys", "model keys of the mesh to change at the centre point, e.g. [\"padding.element_size\", "
+    s.strings("mesh_check.keys", "model keys of the mesh to change at the reported minimum, e.g. [\"padding.element_size\", "
                                  "\"solver.mass_scaling_time_step\"] (a finer mesh needs a smaller step); empty: no mesh check")
         .default_texts({})
         .items(0, 8);
-    s.number("mesh_check.factor", "each key's value at the centre point is multiplied by this (0.5 halves the element size)")
+    s.number("mesh_check.factor", "each key's value at the reported minimum is multiplied by this (0.5 halves the element size)")
         .default_value(0.5)
         .above(0.0)
         .at_most(100.0);
+    s.number("mesh_check.tolerance", "largest relative change of the fitted response's confirmed minimum on the changed "
+                                     "mesh; beyond it the minimum is reported as not mesh-converged (a value set by the "
+                                     "mesh is not a result)")
+        .default_value(0.1)
+        .above(0.0)
+        .at_most(1.0);
     s.integer("run.threads", "cases run at once (OpenMP, each case single-threaded); 0: every core").default_value(0).at_least(0).at_most(1024);
     s.boolean("run.retry_failed", "rerun the cases stored as failed in cases.csv").default_value(false);
     return s;
@@ -167,6 +173,7 @@ DoeInputs doe_inputs(const StudyFile& study, const ModelStudy& model) {
     const bool child = mv.has("report.occupant") && mv.string("report.occupant") == "child";
     in.hic_limit = core::injury_limits(child ? core::Occupant::Child3yo : core::Occupant::Adult50th).hic;
     in.mesh_factor = v.number("mesh_check.factor");
+    in.mesh_tolerance = v.number("mesh_check.tolerance");
     for (const std::string& k : v.strings("mesh_check.keys")) {
         try {
             in.mesh_keys.push_back(model.key(k));

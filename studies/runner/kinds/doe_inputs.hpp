@@ -37,6 +37,7 @@ struct DoeInputs {
     double hic_limit = 1000.0;    ///< the model's occupant's HIC limit (1200 for report.occupant = child)
     std::vector<ModelKey> mesh_keys;
     double mesh_factor = 0.5;
+    double mesh_tolerance = 0.1;  ///< largest relative change of the lead response on the changed mesh
     int threads = 0;
     bool retry_failed = false;
 };

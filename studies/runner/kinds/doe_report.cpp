@@ -88,13 +88,21 @@ std::string confirm_text(const FittedSurface& f, const ResponseTerms& terms) {
     return s + (f.agrees ? " (valid, agrees within " : " (valid, off by more than ") + terms.error_text(f.cv) + ")";
 }
 
-// The leading line of a response: its best confirmed value, else its predicted minimum, labelled.
+// The leading line of a response: its best confirmed value, else its predicted minimum, labelled;
+// a confirmed value the mesh check moved beyond its tolerance says so first.
 std::string lead_text(const DoeRun& run, const std::string& response, bool markdown) {
     const DoeInputs& in = *run.inputs;
     const ResponseTerms terms{in.log_response};
     const std::string b = markdown ? "**" : "";
     if (const FittedSurface* best = best_confirmed(run.fits, response)) {
-        return b + response + ": best confirmed " + fmt("%.4g", *best->confirmed) + b + " at " +
+        std::string mesh_note;
+        if (run.mesh && run.mesh->response == response) {
+            const MeshCheck& m = *run.mesh;
+            if (!m.error.empty()) mesh_note = " (its mesh check failed: not known to be mesh-converged)";
+            else if (!m.converged) mesh_note = " (NOT mesh-converged: " + m.verdict_text() + "; refine the model's mesh before designing to it)";
+            else mesh_note = " (mesh-converged: " + fmt("%+.1f", 100.0 * m.change) + "% on the changed mesh)";
+        }
+        return b + response + ": best confirmed " + fmt("%.4g", *best->confirmed) + b + mesh_note + " at " +
                point_text(in.factors, best->optimum.x) + ", a valid run at the minimum of the " + best->surrogate->name() +
                " (confirm round " + std::to_string(best->round) + "); predicted there " + fmt("%.4g", best->predicted) +
                (best->agrees ? ", within" : ", NOT within") + " its cross-validated error (" + terms.error_text(best->cv) + ")";
@@ -111,6 +119,17 @@ std::string lead_text(const DoeRun& run, const std::string& response, bool markd
 }
 
 }  // namespace
+
+std::string MeshCheck::verdict_text() const {
+    if (converged) return "";
+    std::string keys;
+    for (std::size_t i = 0; i < base.size(); ++i)
+        keys += std::string(i ? ", " : "") + base[i].first + " " + fmt("%.4g", base[i].second) + " -> " + fmt("%.4g", changed[i].second);
+    std::string why = response + " " + fmt("%.4g", on_base.at(response)) + " -> " + fmt("%.4g", on_changed.at(response)) + " (" +
+                      fmt("%+.1f", 100.0 * change) + "%) with " + keys;
+    if (!base_quality.valid || !changed_quality.valid) return why + ", and a run was invalid";
+    return why + ": beyond mesh_check.tolerance " + fmt("%.0f", 100.0 * tolerance) + "%";
+}
 
 void write_doe_charts(const DoeRun& run, ResultDir& results) {
     const DoeInputs& in = *run.inputs;
@@ -282,6 +301,13 @@ std::string doe_report(const DoeRun& run) {
                       (a != 0.0 ? fmt("%+.1f", 100.0 * (b - a) / std::abs(a)) + "%" : std::string()) + " |\n";
             }
             md += "\n";
+            if (!mesh->response.empty())
+                md += mesh->converged ? "The mesh check passes: " + mesh->response + " changes by " + fmt("%+.1f", 100.0 * mesh->change) +
+                                            "% (mesh_check.tolerance " + fmt("%.0f", 100.0 * mesh->tolerance) + "%).\n\n"
+                                      : "**The minimum is not mesh-converged:** " + mesh->verdict_text() +
+                                            ". The surface, fitted on the model's mesh, says where the designs lie relative to each "
+                                            "other, not what HIC a design gives: refine the model's mesh (or check the result "
+                                            "with a finer one) before designing to it.\n\n";
         }
     }
     md += "Data: [cases.csv](cases.csv) (inputs, responses, quality, status, wall time per case; a rerun resumes from "
@@ -312,6 +338,10 @@ nlohmann::json doe_summary_body(const DoeRun& run) {
                      {"changed_mesh", mesh->on_changed},
                      {"model_mesh_quality", mesh->base_quality.text()},
                      {"changed_mesh_quality", mesh->changed_quality.text()},
+                     {"response", mesh->response},
+                     {"change", mesh->change},
+                     {"tolerance", mesh->tolerance},
+                     {"converged", mesh->converged},
                      {"error", mesh->error}};
     }
     nlohmann::json surfaces = nlohmann::json::array();

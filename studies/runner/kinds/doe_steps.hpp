@@ -40,6 +40,14 @@ struct MeshCheck {
     std::map<std::string, double> on_base, on_changed;
     core::Quality base_quality, changed_quality;
     std::string error;
+    /// Relative change of `response` (the first fitted one) from the model's mesh to the changed
+    /// one; converged when both runs are valid and it is within mesh_check.tolerance.
+    std::string response;
+    double change = 0.0;
+    double tolerance = 0.1;  ///< mesh_check.tolerance
+    bool converged = false;
+    /// "" when converged, else why not, for the lead line ("+40.7% on padding.element_size x 0.5 > 10%").
+    std::string verdict_text() const;
 };
 
 /// Everything a doe study computed, for its report.

@@ -142,6 +142,13 @@ std::optional<MeshCheck> check_mesh(const StudyFile& study, const ModelStudy& mo
             (i == 0 ? m.on_base : m.on_changed) = rec.responses.scalars;
             (i == 0 ? m.base_quality : m.changed_quality) = rec.responses.quality;
         }
+        if (m.error.empty() && !in.fit_responses.empty()) {
+            m.response = in.fit_responses.front();
+            m.tolerance = in.mesh_tolerance;
+            const double a = m.on_base.at(m.response), b = m.on_changed.at(m.response);
+            m.change = a != 0.0 ? (b - a) / std::abs(a) : (b == 0.0 ? 0.0 : INFINITY);
+            m.converged = m.base_quality.valid && m.changed_quality.valid && std::abs(m.change) <= in.mesh_tolerance;
+        }
         mesh = m;
     }
     return mesh;

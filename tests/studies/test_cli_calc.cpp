@@ -7,6 +7,7 @@
 
 #include "core/crush.hpp"
 #include "core/units.hpp"
+#include "studies/runner/results/version.hpp"
 #include "test_support.hpp"
 
 namespace crushpad::studies {
@@ -139,6 +140,21 @@ TEST(Cli, UsageErrorsExitNonZero) {
     const auto option = cli({"crush", "--velocity", "3 m/s", "--speed", "3"});
     EXPECT_NE(option.code, 0);
     EXPECT_NE(option.err.find("--speed"), std::string::npos) << option.err;
+}
+
+}  // namespace
+}  // namespace crushpad::studies
+
+namespace crushpad::studies {
+namespace {
+
+// `crushpad --version` prints the build's git describe and build type (the same version
+// summary.json records) and exits 0, without a command.
+TEST(CliVersion, PrintsTheVersionAndBuildType) {
+    const testing::CliResult r = testing::cli({"--version"});
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.out.rfind(std::string("crushpad ") + crushpad_version(), 0), 0u) << r.out;
+    EXPECT_NE(r.out.find(std::string(crushpad_build_type()) + " build"), std::string::npos) << r.out;
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 #include "studies/runner/cli/cli.hpp"
+#include "studies/runner/results/version.hpp"
 
 #include <unistd.h>
 
@@ -34,6 +35,8 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
         const cli::Context ctx{out, err, &err == &std::cerr && ::isatty(STDERR_FILENO) == 1};
         CLI::App app{"crushpad: crash padding and occupant protection (FAR 23.562 / 25.562)", "crushpad"};
         app.require_subcommand(1);
+        app.set_version_flag("--version", std::string("crushpad ") + crushpad_version() + " (" + crushpad_build_type() + " build)",
+                             "print the version (git describe at build time) and the build type, and exit");
         app.footer("Run 'crushpad COMMAND --help' for the options of a command.");
         std::vector<cli::Command> commands;
         for (auto add : {cli::add_hic, cli::add_crush, cli::add_pendulum, cli::add_filter, cli::add_run,

@@ -74,8 +74,11 @@ void cfc_filter(const double* y, double* out, std::size_t n, double dt, double c
     if (n < 3)
         throw Error("CFC filter: needs at least 3 samples, got " + std::to_string(n));
     const CfcCoefficients c = cfc_coefficients(cfc, dt);
-    const auto wanted = static_cast<std::size_t>(std::ceil(pad_duration / dt));
-    const std::size_t pad = std::min(std::max(wanted, min_pad_samples), n - 1);
+    // In double first: a tiny dt would overflow the conversion (undefined behaviour).
+    const double wanted = std::ceil(pad_duration / dt);
+    const std::size_t pad = wanted >= static_cast<double>(n - 1)
+                                ? n - 1
+                                : std::min(std::max(static_cast<std::size_t>(wanted), min_pad_samples), n - 1);
 
     std::vector<double> x(n + 2 * pad);
     for (std::size_t k = 1; k <= pad; ++k) {

@@ -299,9 +299,15 @@ MmeTest read_mme(const fs::path& path) {
         if (key.size() <= prefix.size() || !iequals(std::string_view(key).substr(0, prefix.size()), prefix))
             continue;
         const auto n = parse_number(std::string_view(key).substr(prefix.size()));
-        if (!n || *n < 1 || *n != std::floor(*n))
-            throw Error(chn.string() + ": \"" + key + "\" does not end in a channel number");
-        test.channel_list.emplace_back(static_cast<int>(*n), value);
+        // Channel files are numbered in three digits (<test>.001 to .999), ISO/TS 13499.
+        if (!n || *n < 1 || *n > 999 || *n != std::floor(*n))
+            throw Error(chn.string() + ": \"" + key + "\" does not end in a channel number (1 to 999)");
+        const int number = static_cast<int>(*n);
+        for (const auto& [other, name] : test.channel_list)
+            if (other == number)
+                throw Error(chn.string() + ": channel " + three_digits(number) + " is named twice (\"" + name + "\" and \"" +
+                            value + "\"): each channel number names one channel file");
+        test.channel_list.emplace_back(number, value);
     }
     if (const auto count = first_field(list, "Number of channels")) {
         const auto n = parse_number(*count);

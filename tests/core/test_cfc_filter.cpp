@@ -3,6 +3,7 @@
 #include <cmath>
 #include <complex>
 #include <string>
+#include <vector>
 
 #include "error_text.hpp"
 #include "core/cfc_filter.hpp"
@@ -181,4 +182,14 @@ TEST(CfcFilter, SeriesErrors) {
     const TimeSeries f = cfc_filter(TimeSeries::uniform("h", "g", 0, 1e-4, {1, 2, 3, 4}), 1000);
     EXPECT_EQ(f.name, "h");
     EXPECT_EQ(f.unit, "g");
+}
+
+// A vanishing sample interval: the padding length is computed in double and capped at the
+// signal before it becomes a count (the conversion of 1e300 samples to an integer was undefined
+// behaviour, found by UBSan); the constant still passes unchanged.
+TEST(CfcFilter, ATinySampleIntervalCapsThePaddingInsteadOfOverflowing) {
+    const std::vector<double> y(5, 2.5);
+    std::vector<double> out(5, 0.0);
+    crushpad::core::cfc_filter(y.data(), out.data(), y.size(), 1e-300, 1000.0);
+    for (double v : out) EXPECT_NEAR(v, 2.5, 1e-12);
 }

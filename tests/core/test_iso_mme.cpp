@@ -216,6 +216,14 @@ TEST_F(MmeTemp, MalformedFilesNameFileLineAndField) {
                                                 "Name of channel 002 :11HEAD0000H3ACYA / b\n";
     std::string msg = error_of([&] { read_mme(dir); });
     EXPECT_TRUE(contains(msg, "\"Number of channels\" says 3 but 2 channels are named")) << msg;
+    // One number, two channels; a number past the three digits of the channel files.
+    std::ofstream(dir / "Channel" / "t.chn") << "Number of channels :2\nName of channel 001 :11HEAD0000H3ACXA / a\n"
+                                                "Name of channel 001 :11HEAD0000H3ACYA / b\n";
+    msg = error_of([&] { read_mme(dir); });
+    EXPECT_TRUE(contains(msg, "channel 001 is named twice")) << msg;
+    std::ofstream(dir / "Channel" / "t.chn") << "Number of channels :1\nName of channel 1000 :11HEAD0000H3ACXA / a\n";
+    msg = error_of([&] { read_mme(dir); });
+    EXPECT_TRUE(contains(msg, "does not end in a channel number (1 to 999)")) << msg;
 
     std::ofstream(dir / "Channel" / "t.chn") << "Number of channels :3\nName of channel 001 :11HEAD0000H3ACXA / a\n"
                                                 "Name of channel 002 :11HEAD0000H3ACYA / b\n"

@@ -22,13 +22,7 @@ const std::string header = "[study]\nname = \"t\"\nkind = \"head_impact\"\n";
 
 // Expects `body` to be refused with a message holding every one of `parts`.
 void expect_refused(const std::string& body, const std::vector<std::string>& parts) {
-    try {
-        load_study_text(header + body, "bad.toml");
-        ADD_FAILURE() << "accepted:\n" << body;
-    } catch (const Error& e) {
-        const std::string what = e.what();
-        for (const std::string& p : parts) EXPECT_NE(what.find(p), std::string::npos) << "'" << p << "' not in: " << what;
-    }
+    testing::expect_study_refused(header + body, parts);
 }
 
 // A value below a key's lower bound, as TOML text (with the SI unit for quantities).

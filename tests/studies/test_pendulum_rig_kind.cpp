@@ -28,37 +28,27 @@ constexpr double ft = core::foot_in_metre;
 
 class PendulumRigKind : public ::testing::Test {
 protected:
-    static void SetUpTestSuite() {
-        dir_ = std::filesystem::temp_directory_path() / ("crushpad_rig_kind_" + std::to_string(::getpid()));
-        std::filesystem::remove_all(dir_);
-        const auto r = cli({"run", study_path, "--out", (dir_ / "out").string()});
-        code_ = r.code;
-        out_ = r.out + r.err;
-        if (r.code == 0) summary_ = nlohmann::json::parse(testing::read_text(dir_ / "out/summary.json"));
-    }
-    static void TearDownTestSuite() { std::filesystem::remove_all(dir_); }
-    static inline std::filesystem::path dir_;
-    static inline int code_ = -1;
-    static inline std::string out_;
-    static inline nlohmann::json summary_;
+    static void SetUpTestSuite() { run_ = testing::run_committed_study(study_path, "rig_kind"); }
+    static void TearDownTestSuite() { std::filesystem::remove_all(run_.dir); }
+    static inline testing::CommittedRun run_;
 };
 
 TEST_F(PendulumRigKind, CommittedStudyWritesEveryResultFile) {
-    ASSERT_EQ(code_, 0) << out_;
-    EXPECT_NE(out_.find("verdict: PASS"), std::string::npos) << out_;
+    ASSERT_EQ(run_.code, 0) << run_.out;
+    EXPECT_NE(run_.out.find("verdict: PASS"), std::string::npos) << run_.out;
     for (const char* f : {"summary.json", "report.md", "histories.csv", "stress_along_beam.csv", "table41.csv", "table41.png",
                           "rig_stress_along_beam.png", "rig_stroke.png", "rig_rotation.png", "rig_damper_force.svg"})
-        EXPECT_TRUE(std::filesystem::exists(dir_ / "out" / f)) << f;
-    EXPECT_EQ(summary_["verdict"], "PASS");
-    ASSERT_EQ(summary_["checks"].size(), 3u);
-    EXPECT_EQ(summary_["checks"][0]["unit"], "MPa");
-    EXPECT_EQ(summary_["checks"][1]["unit"], "in");
-    EXPECT_NEAR(summary_["checks"][1]["limit"].get<double>(), 8.0, 1e-12);
+        EXPECT_TRUE(std::filesystem::exists(run_.dir / "out" / f)) << f;
+    EXPECT_EQ(run_.summary["verdict"], "PASS");
+    ASSERT_EQ(run_.summary["checks"].size(), 3u);
+    EXPECT_EQ(run_.summary["checks"][0]["unit"], "MPa");
+    EXPECT_EQ(run_.summary["checks"][1]["unit"], "in");
+    EXPECT_NEAR(run_.summary["checks"][1]["limit"].get<double>(), 8.0, 1e-12);
 }
 
 TEST_F(PendulumRigKind, RigRunReproducesTheSeedsRotationAndStroke) {
-    ASSERT_EQ(code_, 0) << out_;
-    const auto& o = summary_["outputs"];
+    ASSERT_EQ(run_.code, 0) << run_.out;
+    const auto& o = run_.summary["outputs"];
     // Seed 4.5: "0.1 radian ... at a distance of 4 ft ... 5 in" (one significant figure).
     EXPECT_NEAR(o["rigid_max_rotation"].get<double>(), 0.1, 0.01);
     EXPECT_NEAR(o["rigid_max_stroke"].get<double>() / in, 5.0, 0.5);
@@ -67,9 +57,9 @@ TEST_F(PendulumRigKind, RigRunReproducesTheSeedsRotationAndStroke) {
 }
 
 TEST_F(PendulumRigKind, Table41ColumnsAreTheLibrarysBesideTheSeeds) {
-    ASSERT_EQ(code_, 0) << out_;
+    ASSERT_EQ(run_.code, 0) << run_.out;
     const auto lib = structures::seed_table_4_1();
-    const auto& rows = summary_["table41"]["rows"];
+    const auto& rows = run_.summary["table41"]["rows"];
     ASSERT_EQ(rows.size(), 6u);
     const bool seed_yield[6] = {true, false, false, false, true, true};
     const bool seed_fail[6] = {true, false, false, true, false, false};
@@ -90,20 +80,20 @@ TEST_F(PendulumRigKind, Table41ColumnsAreTheLibrarysBesideTheSeeds) {
         EXPECT_TRUE(rows[i]["shock_agrees"].get<bool>()) << i;
     }
     const std::string expected = "Table 4.1: Yield agrees with the seed in " + std::to_string(yield_agree) + " of 6 rows";
-    EXPECT_NE(out_.find(expected), std::string::npos) << out_;
+    EXPECT_NE(run_.out.find(expected), std::string::npos) << run_.out;
     // Every disagreement is rerun at the speed that should flip it, and it does (to 3%: gravity).
-    const auto& flips = summary_["table41"]["flips"];
+    const auto& flips = run_.summary["table41"]["flips"];
     EXPECT_EQ(flips.size(), static_cast<std::size_t>(12 - yield_agree - shock_agree));
     for (const auto& f : flips) {
         const double ratio = f["column"] == "yield" ? f["stress_ratio"].get<double>() : f["rigid_stroke_ratio"].get<double>();
         EXPECT_NEAR(ratio, 1.0, 0.03) << f.dump();
     }
-    EXPECT_EQ(summary_["table41"]["sensitivity"].size(), 3u);
+    EXPECT_EQ(run_.summary["table41"]["sensitivity"].size(), 3u);
 }
 
 TEST_F(PendulumRigKind, TrialTestGivesEquation41sVelocities) {
-    ASSERT_EQ(code_, 0) << out_;
-    const auto& t = summary_["trial_test"];
+    ASSERT_EQ(run_.code, 0) << run_.out;
+    const auto& t = run_.summary["trial_test"];
     // Seed eq. 4.1, V = sqrt(2 g L (1 - cos theta)), 19 ft, 30 deg.
     const double L = 19 * ft, c = 1.0 - std::cos(core::pi / 6.0);
     EXPECT_NEAR(t["velocity_eq41_ft_s"].get<double>(), std::sqrt(2.0 * core::standard_gravity * L * c) / ft, 1e-9);
@@ -113,7 +103,7 @@ TEST_F(PendulumRigKind, TrialTestGivesEquation41sVelocities) {
     // The drag estimate slows the compound pendulum toward the measurement, not past it.
     EXPECT_LT(t["estimated_velocity_with_drag_m_s"].get<double>(), t["velocity_compound_m_s"].get<double>());
     EXPECT_GT(t["estimated_velocity_with_drag_m_s"].get<double>(), t["measured_velocity_m_s"].get<double>());
-    EXPECT_NE(out_.find("trial test (4.7): eq. 4.1 12.80 ft/s (12.76 with g = 32 ft/s^2), measured 11.93 ft/s"), std::string::npos) << out_;
+    EXPECT_NE(run_.out.find("trial test (4.7): eq. 4.1 12.80 ft/s (12.76 with g = 32 ft/s^2), measured 11.93 ft/s"), std::string::npos) << run_.out;
 }
 
 TEST(PendulumRigVerdict, ASwingNotTurnedBackIsInvalidAndTooMuchStrokeFails) {
@@ -137,13 +127,7 @@ TEST(PendulumRigVerdict, ASwingNotTurnedBackIsInvalidAndTooMuchStrokeFails) {
 }
 
 void expect_refused(const std::string& body, const std::vector<std::string>& parts) {
-    try {
-        load_study_text(header + body, "bad.toml");
-        ADD_FAILURE() << "accepted:\n" << body;
-    } catch (const Error& e) {
-        const std::string what = e.what();
-        for (const std::string& p : parts) EXPECT_NE(what.find(p), std::string::npos) << "'" << p << "' not in: " << what;
-    }
+    testing::expect_study_refused(header + body, parts);
 }
 
 TEST(PendulumRigInput, BadInputNamesFileLineKeyAndWhatIsValid) {

@@ -25,39 +25,29 @@ const std::string header = "[study]\nname = \"t\"\nkind = \"seat_structure\"\n";
 // The committed study, run once for the suite.
 class SeatStructureKind : public ::testing::Test {
 protected:
-    static void SetUpTestSuite() {
-        dir_ = std::filesystem::temp_directory_path() / ("crushpad_seat_kind_" + std::to_string(::getpid()));
-        std::filesystem::remove_all(dir_);
-        const auto r = cli({"run", study_path, "--out", (dir_ / "out").string()});
-        code_ = r.code;
-        out_ = r.out + r.err;
-        if (r.code == 0) summary_ = nlohmann::json::parse(testing::read_text(dir_ / "out/summary.json"));
-    }
-    static void TearDownTestSuite() { std::filesystem::remove_all(dir_); }
-    static inline std::filesystem::path dir_;
-    static inline int code_ = -1;
-    static inline std::string out_;
-    static inline nlohmann::json summary_;
+    static void SetUpTestSuite() { run_ = testing::run_committed_study(study_path, "seat_kind"); }
+    static void TearDownTestSuite() { std::filesystem::remove_all(run_.dir); }
+    static inline testing::CommittedRun run_;
 };
 
 TEST_F(SeatStructureKind, CommittedStudyWritesEveryResultFile) {
-    ASSERT_EQ(code_, 0) << out_;
-    EXPECT_NE(out_.find("verdict: PASS"), std::string::npos) << out_;
+    ASSERT_EQ(run_.code, 0) << run_.out;
+    EXPECT_NE(run_.out.find("verdict: PASS"), std::string::npos) << run_.out;
     for (const char* f : {"summary.json", "report.md", "table71.csv", "push_plastic_hinge.csv", "histories_beam_fe.csv",
                           "seat_pan_acceleration.png", "seat_pan_acceleration.svg", "seat_table71.png", "seat_push.png",
                           "seat_load_node.png", "seat_rear_nodes.png", "seat_hinges.png"})
-        EXPECT_TRUE(std::filesystem::exists(dir_ / "out" / f)) << f;
-    const std::string md = testing::read_text(dir_ / "out/report.md");
+        EXPECT_TRUE(std::filesystem::exists(run_.dir / "out" / f)) << f;
+    const std::string md = testing::read_text(run_.dir / "out/report.md");
     EXPECT_NE(md.find("## Table 7.1"), std::string::npos);
     EXPECT_NE(md.find("reconstructed from Table 7.2"), std::string::npos) << "the geometry assumptions are written";
     EXPECT_NE(md.find("(2.00, 12.00) in"), std::string::npos);
 }
 
 TEST_F(SeatStructureKind, Table71AndDynamicsAreTheLibrarysOwn) {
-    ASSERT_EQ(code_, 0) << out_;
+    ASSERT_EQ(run_.code, 0) << run_.out;
     const StudyFile study = load_study(study_path);
     const structures::SeatStructureResult lib = structures::run_seat_structure(SeatStudyInputs::from(study.values).seat);
-    const auto& runs = summary_["runs"];
+    const auto& runs = run_.summary["runs"];
     ASSERT_EQ(runs.size(), 3u);
     for (std::size_t k = 0; k < 3; ++k) {
         const auto& run = runs[k];
@@ -80,7 +70,7 @@ TEST_F(SeatStructureKind, Table71AndDynamicsAreTheLibrarysOwn) {
         const double seed = structures::SeatStructureResult::seed_table71_hinge[i] / structures::SeatStructureResult::seed_table71_hinge[1];
         EXPECT_NEAR(ours, seed, 0.01 * seed) << "node " << structures::SeatStructureResult::table71_nodes[i];
     }
-    const std::string md = testing::read_text(dir_ / "out/report.md");
+    const std::string md = testing::read_text(run_.dir / "out/report.md");
     EXPECT_NE(md.find("| plastic hinges | 0.500 / 1.000 / 0.975 / 0.960 / 0.481 | 0.495 / 1.000 / 0.972 / 0.963 / 0.477 | all five |"),
               std::string::npos) << md;
 }
@@ -117,13 +107,7 @@ TEST(SeatStructureVerdict, BrokenEnergyBalanceIsInvalidAndALimitExceededFailsByH
 }
 
 void expect_refused(const std::string& body, const std::vector<std::string>& parts) {
-    try {
-        load_study_text(header + body, "bad.toml");
-        ADD_FAILURE() << "accepted:\n" << body;
-    } catch (const Error& e) {
-        const std::string what = e.what();
-        for (const std::string& p : parts) EXPECT_NE(what.find(p), std::string::npos) << "'" << p << "' not in: " << what;
-    }
+    testing::expect_study_refused(header + body, parts);
 }
 
 TEST(SeatStructureInput, BadInputNamesFileLineKeyAndWhatIsValid) {

@@ -9,9 +9,12 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "core/error.hpp"
 #include "core/time_series.hpp"
 #include "studies/runner/cli/cli.hpp"
+#include "studies/runner/schema/study_file.hpp"
 
 namespace crushpad::studies::testing {
 
@@ -75,6 +78,37 @@ inline void write_text(const std::filesystem::path& file, const std::string& tex
 inline std::filesystem::path reference_dir() {
     const std::filesystem::path dir = CRUSHPAD_REFERENCE_DIR;
     return std::filesystem::exists(dir) ? dir : std::filesystem::path();
+}
+
+/// A committed study run once through the CLI into a temporary folder (for a suite's
+/// SetUpTestSuite): its exit code, console text and, when it ran, its summary.json.
+struct CommittedRun {
+    std::filesystem::path dir;
+    int code = -1;
+    std::string out;
+    nlohmann::json summary;
+};
+
+inline CommittedRun run_committed_study(const std::string& study_file, const std::string& tag) {
+    CommittedRun run;
+    run.dir = std::filesystem::temp_directory_path() / ("crushpad_" + tag + "_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(run.dir);
+    const CliResult r = cli({"run", study_file, "--out", (run.dir / "out").string()});
+    run.code = r.code;
+    run.out = r.out + r.err;
+    if (r.code == 0) run.summary = nlohmann::json::parse(read_text(run.dir / "out/summary.json"));
+    return run;
+}
+
+/// Expects the study `text` (read as bad.toml) to be refused with every one of `parts` in the message.
+inline void expect_study_refused(const std::string& text, const std::vector<std::string>& parts) {
+    try {
+        load_study_text(text, "bad.toml");
+        ADD_FAILURE() << "accepted:\n" << text;
+    } catch (const Error& e) {
+        const std::string what = e.what();
+        for (const std::string& p : parts) EXPECT_NE(what.find(p), std::string::npos) << "'" << p << "' not in: " << what;
+    }
 }
 
 }  // namespace crushpad::studies::testing

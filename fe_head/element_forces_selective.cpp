@@ -22,10 +22,15 @@ PointState selective_reduced_points(std::size_t elements) {
     return p;
 }
 
-ElementLoopSummary selective_reduced_element_forces(const SolverControls& controls,
-                                                    const MaterialModel* materials,
-                                                    const NodeState& nd, double dt_strain,
-                                                    ElementState& el, PointState& pt) {
+namespace {
+
+// The eight-point loop of both elements: MeanDilatation (B-bar) replaces every point's volumetric
+// rate by the element's mean and integrates the pressure as the element's mean; without it each
+// point keeps its own (C3D8).
+template <bool MeanDilatation>
+ElementLoopSummary eight_point_element_forces(const SolverControls& controls, const MaterialModel* materials,
+                                              const NodeState& nd, double dt_strain, ElementState& el,
+                                              PointState& pt) {
     constexpr int np = hex8_sr::points;
     const StepControls step = StepControls::of(controls);
     return element_loop(nd, el, [&](std::size_t e, const double x[8], const double y[8],
@@ -50,7 +55,8 @@ ElementLoopSummary selective_reduced_element_forces(const SolverControls& contro
             const std::size_t p = np * e + static_cast<std::size_t>(g);
             double l[3][3], d[6];
             hex8::velocity_gradient(vx, vy, vz, b[g], l);
-            hex8_sr::bbar_rate_of_deformation(l, trd, d);
+            // Without B-bar the point's own trace stays (the shift below is then zero).
+            hex8_sr::bbar_rate_of_deformation(l, MeanDilatation ? trd : l[0][0] + l[1][1] + l[2][2], d);
             double* sg = s[g];
             sg[0] = pt.sxx[p]; sg[1] = pt.syy[p]; sg[2] = pt.szz[p];
             sg[3] = pt.sxy[p]; sg[4] = pt.syz[p]; sg[5] = pt.szx[p];
@@ -69,22 +75,45 @@ ElementLoopSummary selective_reduced_element_forces(const SolverControls& contro
         el.sxy[e] = s_mean[3] / vol; el.syz[e] = s_mean[4] / vol; el.szx[e] = s_mean[5] / vol;
         el.plastic_strain[e] = eps_mean / vol;
 
-        // The frequency bound of stable_step.hpp for B-bar: the mean-dilatation volumetric term,
-        // the eight points' deviatoric terms volume-averaged (test_selective_reduced.cpp).
+        // The frequency bound of stable_step.hpp: for B-bar the mean-dilatation volumetric term,
+        // without it the points' lambda terms volume-averaged; the eight points' deviatoric terms
+        // volume-averaged (test_selective_reduced.cpp, test_fully_integrated.cpp).
         const double lch = vol / std::sqrt(hex8::max_face_area_squared(x, y, z));
-        double deviatoric = 0.0;
-        for (int g = 0; g < np; ++g) deviatoric += w[g] * gradient_outer_max_eigenvalue(b[g]);
-        const double ls = stable_length(modulus, (modulus - 4.0 * m.mu / 3.0) * hex8::gradient_norm_squared(bbar),
-                                        2.0 * m.mu * deviatoric / vol, 0.0);
+        double deviatoric = 0.0, point_gns = 0.0;
+        for (int g = 0; g < np; ++g) {
+            deviatoric += w[g] * gradient_outer_max_eigenvalue(b[g]);
+            if (!MeanDilatation) point_gns += w[g] * hex8::gradient_norm_squared(b[g]);
+        }
+        const double volumetric = MeanDilatation
+                                      ? (modulus - 4.0 * m.mu / 3.0) * hex8::gradient_norm_squared(bbar)
+                                      : (modulus - 2.0 * m.mu) * point_gns / vol;
+        const double ls = stable_length(modulus, volumetric, 2.0 * m.mu * deviatoric / vol, 0.0);
         const ElementStep st = viscosity_and_step(step, lch, ls, modulus, rho, rho * vol, trd, added_mass_of(el, e));
         el.internal_energy[e] += power - vol * st.qv * trd * dt_strain;
         el.plastic_work[e] += work_plastic;
 
         double fx[8], fy[8], fz[8];
-        hex8_sr::stress_forces(s, w, b, bbar, vol, st.qv, fx, fy, fz);
+        if (MeanDilatation)
+            hex8_sr::stress_forces(s, w, b, bbar, vol, st.qv, fx, fy, fz);
+        else
+            hex8_sr::full_stress_forces(s, w, b, st.qv, fx, fy, fz);
         store_corner_forces(el, e, fx, fy, fz);
         return ElementOutcome{st.time_step, false, st.mass_grew};
     });
+}
+
+}  // namespace
+
+ElementLoopSummary selective_reduced_element_forces(const SolverControls& controls, const MaterialModel* materials,
+                                                    const NodeState& nd, double dt_strain, ElementState& el,
+                                                    PointState& pt) {
+    return eight_point_element_forces<true>(controls, materials, nd, dt_strain, el, pt);
+}
+
+ElementLoopSummary fully_integrated_element_forces(const SolverControls& controls, const MaterialModel* materials,
+                                                   const NodeState& nd, double dt_strain, ElementState& el,
+                                                   PointState& pt) {
+    return eight_point_element_forces<false>(controls, materials, nd, dt_strain, el, pt);
 }
 
 }  // namespace crushpad::fe

@@ -1,5 +1,6 @@
 #pragma once
-// The element-force loop of the selective-reduced hex (ElementFormulation::SelectiveReduced):
+// The element-force loops of the eight-point hexes (ElementFormulation::SelectiveReduced and
+// FullyIntegrated):
 // the same outputs as the one-point loop (element_forces_one_point.hpp: corner forces, stable
 // step, internal and plastic energy, element stress, the loop summary), from 8 integration
 // points per element, with the same material-point and viscosity/step kernels
@@ -29,5 +30,12 @@ ElementLoopSummary selective_reduced_element_forces(const SolverControls& contro
                                                     const MaterialModel* materials,
                                                     const NodeState& nodes, double dt_strain,
                                                     ElementState& elements, PointState& points);
+
+/// The same for the fully integrated hex without B-bar (ElementFormulation::FullyIntegrated): each
+/// point's own volumetric rate and pressure (CalculiX/Abaqus C3D8). The crushable foam's
+/// volumetric strain stays the element's, as in the selective-reduced loop.
+ElementLoopSummary fully_integrated_element_forces(const SolverControls& controls, const MaterialModel* materials,
+                                                   const NodeState& nodes, double dt_strain,
+                                                   ElementState& elements, PointState& points);
 
 }  // namespace crushpad::fe

@@ -116,9 +116,11 @@ core::ParameterTable<SolverControls> make_solver_parameters() {
         .above(0.0)
         .at_most(1.0);
     t.choice("element",
-             "hexahedron: one_point (Flanagan-Belytschko hourglass control) or selective_reduced (2 x 2 x 2 points, "
-             "mean-dilatation volumetric part: no hourglass modes, the hourglass keys are ignored, about 3 x the cost)",
-             {"one_point", "selective_reduced"}, [](S& s, const std::string& v) { s.element = element_formulation_from_string(v); },
+             "hexahedron: one_point (Flanagan-Belytschko hourglass control), selective_reduced (2 x 2 x 2 points, "
+             "mean-dilatation volumetric part: no hourglass modes, the hourglass keys are ignored, about 3 x the cost) "
+             "or fully_integrated (2 x 2 x 2 points without mean dilatation, CalculiX's C3D8: locks as nu -> 0.5, "
+             "for comparing with other codes)",
+             {"one_point", "selective_reduced", "fully_integrated"}, [](S& s, const std::string& v) { s.element = element_formulation_from_string(v); },
              [](const S& s) { return to_string(s.element); });
     t.choice("hourglass_form", "Flanagan-Belytschko hourglass control: stiffness or viscous", {"stiffness", "viscous"},
              [](S& s, const std::string& v) { s.hourglass_form = hourglass_form_from_string(v); },

@@ -43,7 +43,8 @@ HourglassForm hourglass_form_from_string(const std::string& name) {
 ElementFormulation element_formulation_from_string(const std::string& name) {
     if (name == "one_point") return ElementFormulation::OnePoint;
     if (name == "selective_reduced") return ElementFormulation::SelectiveReduced;
-    throw Error("element formulation \"" + name + "\" is not known: use one_point or selective_reduced");
+    if (name == "fully_integrated") return ElementFormulation::FullyIntegrated;
+    throw Error("element formulation \"" + name + "\" is not known: use one_point, selective_reduced or fully_integrated");
 }
 
 EdgeCondition edge_condition_from_string(const std::string& name) {
@@ -63,7 +64,12 @@ std::string to_string(HeadformKind kind) {
 }
 std::string to_string(HourglassForm form) { return form == HourglassForm::Stiffness ? "stiffness" : "viscous"; }
 std::string to_string(ElementFormulation element) {
-    return element == ElementFormulation::OnePoint ? "one_point" : "selective_reduced";
+    switch (element) {
+        case ElementFormulation::OnePoint: return "one_point";
+        case ElementFormulation::SelectiveReduced: return "selective_reduced";
+        case ElementFormulation::FullyIntegrated: return "fully_integrated";
+    }
+    return "?";
 }
 std::string to_string(EdgeCondition edges) { return edges == EdgeCondition::Free ? "free" : "fixed"; }
 

@@ -1,12 +1,15 @@
 #pragma once
-// Kernels of the fully integrated 8-node hexahedron with selective-reduced (B-bar, mean
-// dilatation) integration (Hughes 1980, "Generalization of selective integration procedures to
+// Kernels of the fully integrated 8-node hexahedron, with selective-reduced (B-bar, mean
+// dilatation) integration or without it (Hughes 1980, "Generalization of selective integration procedures to
 // anisotropic and nonlinear media"; Belytschko, Liu & Moran sec. 8.5.3; LS-DYNA ELFORM 2).
 // The deviatoric part of the strain rate and of the stress is integrated at the 2 x 2 x 2 Gauss
 // points; the volumetric strain rate is the element's mean dilatation rate Vdot / V, the same at
 // every point, and the pressure enters the forces as the element's volume-weighted mean. So the
 // volumetric response is that of one point (no locking at nu -> 0.5) while the deviatoric
-// response is fully integrated (no hourglass modes, no hourglass control).
+// response is fully integrated (no hourglass modes, no hourglass control). Without B-bar
+// (full_stress_forces) every point keeps its own volumetric strain: the element of CalculiX's and
+// Abaqus's C3D8 (and most likely COSMOS/M's 8-node brick), which locks volumetrically as nu -> 0.5
+// and under isochoric (J2) plastic flow: 8 points' volumetric constraints on 24 - 6 free motions.
 // Free functions over small fixed arrays, node order as hex8.hpp.
 #include "fe_head/hex8.hpp"
 
@@ -119,6 +122,25 @@ inline void stress_forces(const double s[points][6], const double w[points],
         fx[n] -= pv * bbar[0][n];
         fy[n] -= pv * bbar[1][n];
         fz[n] -= pv * bbar[2][n];
+    }
+}
+
+/// Corner forces of the fully integrated element without B-bar: f_iI = -sum_g w_g (s_g - qv
+/// 1)_ij b_g[j][I], every point's full stress (its own pressure) on its own gradient; the power
+/// f . v equals -sum_g w_g (s_g - qv 1) : d_g with the points' own rates d_g.
+inline void full_stress_forces(const double s[points][6], const double w[points],
+                               const double b[points][3][8], double qv, double fx[8], double fy[8],
+                               double fz[8]) {
+    for (int n = 0; n < 8; ++n) fx[n] = fy[n] = fz[n] = 0.0;
+    for (int g = 0; g < points; ++g) {
+        const double sxx = (s[g][0] - qv) * w[g], syy = (s[g][1] - qv) * w[g], szz = (s[g][2] - qv) * w[g];
+        const double sxy = s[g][3] * w[g], syz = s[g][4] * w[g], szx = s[g][5] * w[g];
+        const double(&bg)[3][8] = b[g];
+        for (int n = 0; n < 8; ++n) {
+            fx[n] -= sxx * bg[0][n] + sxy * bg[1][n] + szx * bg[2][n];
+            fy[n] -= sxy * bg[0][n] + syy * bg[1][n] + syz * bg[2][n];
+            fz[n] -= szx * bg[0][n] + syz * bg[1][n] + szz * bg[2][n];
+        }
     }
 }
 

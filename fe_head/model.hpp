@@ -26,6 +26,11 @@ enum class ElementFormulation {
     /// part: no hourglass modes, so no hourglass control (the hourglass settings are ignored);
     /// about 3 times the cost per element. For checking hourglass effects (hex8_selective.hpp).
     SelectiveReduced,
+    /// Fully integrated hex8 (2 x 2 x 2 Gauss points), every point with its own volumetric strain:
+    /// CalculiX's and Abaqus's C3D8, most likely COSMOS/M's 8-node brick. No hourglass modes; it
+    /// locks volumetrically as nu -> 0.5 and under J2 plastic flow (too stiff: a smaller crush
+    /// and a higher HIC than the converged answer). For comparing with those codes, not for design.
+    FullyIntegrated,
 };
 
 struct SolverControls {

@@ -60,6 +60,8 @@ ElementLoopSummary Solver::compute_element_forces(double dt_strain) {
     if (controls_.element == ElementFormulation::SelectiveReduced)
         return selective_reduced_element_forces(controls_, materials_.data(), nodes_, dt_strain, elements_,
                                                 points_);
+    if (controls_.element == ElementFormulation::FullyIntegrated)
+        return fully_integrated_element_forces(controls_, materials_.data(), nodes_, dt_strain, elements_, points_);
     return one_point_element_forces(controls_, materials_.data(), nodes_, dt_strain, elements_);
 }
 
@@ -200,7 +202,7 @@ void Solver::check_elements(const ElementLoopSummary& loop, double dt_next) cons
             throw Error("NaN in the nodes of element " + std::to_string(e) + at +
                         ": the run went unstable; lower solver.time_step_safety, raise the "
                         "hourglass coefficient or check the material parameters");
-        if (controls_.element == ElementFormulation::SelectiveReduced)
+        if (controls_.element != ElementFormulation::OnePoint)
             throw Error(element_location(el, nodes_, e) + " inverted at an integration point (negative "
                         "Jacobian)" + at + ": the padding is distorted further than the "
                         "fully integrated element can follow; use a finer mesh, a crushable foam "

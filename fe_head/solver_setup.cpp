@@ -82,7 +82,7 @@ Solver::Solver(const Model& model) : controls_(model.controls), contact_controls
     el.fz.assign(8 * ne, 0.0);
 
     // Reference volumes and lumped masses (an eighth of each element to each corner).
-    const bool selective = controls_.element == ElementFormulation::SelectiveReduced;
+    const bool selective = controls_.element != ElementFormulation::OnePoint;  // 8 points per element
     if (selective) points_ = selective_reduced_points(ne);
     std::vector<double> modulus_over_volume(ne);
     for (std::size_t e = 0; e < ne; ++e) {

@@ -248,6 +248,9 @@ std::string report_markdown(const StudyFile& study, const HeadImpactInputs& inpu
     md += "Numerical health: energy balance error at most " + fmt("%.2f", 100.0 * r.max_energy_error) + "%, " +
           (s.solver.element == fe::ElementFormulation::SelectiveReduced
                ? std::string("selective-reduced hexahedra (fully integrated: no hourglass modes, solver.hourglass_* ignored)")
+           : s.solver.element == fe::ElementFormulation::FullyIntegrated
+               ? std::string("fully integrated hexahedra without mean dilatation (C3D8: no hourglass modes, "
+                             "solver.hourglass_* ignored; it locks as nu -> 0.5, so its crush is too small)")
                : "hourglass energy " + fmt("%.2f", 100.0 * r.hourglass_share) + "% of the internal energy at the end") +
           (s.solver.mass_scaling_time_step > 0.0
                ? "; mass scaling to " + fmt("%.3g", s.solver.mass_scaling_time_step * 1e6) + " us added " +

@@ -8,6 +8,7 @@ const std::vector<StudyKind>& study_kinds() {
         crush_chart_kind(),
         doe_kind(),
         head_impact_kind(),
+        mesh_convergence_kind(),
         optimize_kind(),
         pendulum_rig_kind(),
         seat_sled_kind(),

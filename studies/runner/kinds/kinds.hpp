@@ -57,6 +57,7 @@ StudyKind calibrate_kind();
 StudyKind crush_chart_kind();
 StudyKind doe_kind();
 StudyKind head_impact_kind();
+StudyKind mesh_convergence_kind();
 StudyKind optimize_kind();
 StudyKind pendulum_rig_kind();
 StudyKind seat_sled_kind();

@@ -7,6 +7,8 @@
 #include <limits>
 #include <sstream>
 
+#include <omp.h>
+
 #include "core/assert.hpp"
 #include "core/cfc_filter.hpp"
 #include "core/error.hpp"
@@ -15,6 +17,7 @@
 #include "fe_head/run_quality.hpp"
 #include "fe_head/solver.hpp"
 #include "fe_head/sphere_mesh.hpp"
+#include "fe_head/thread_tuner.hpp"
 
 namespace crushpad::fe {
 
@@ -278,10 +281,16 @@ HeadImpactResult run_validated_head_impact(const HeadImpactSpec& spec) {
     double separated_at = -1.0;
     const double end_time = spec.solver.end_time;
 
+    // Inside a sweep's parallel region the loops run on this thread alone (no nesting).
+    ThreadTuner tuner(omp_in_parallel() ? 1 : spec.solver.threads > 0 ? spec.solver.threads : omp_get_max_threads(),
+                      spec.solver.adaptive_threads);
+    ScopedTeam team;
     while (solver.time() <= end_time) {
         const double tn = solver.time();
         const bool out = tn >= next_sample;
+        team.set(tuner.threads());
         solver.step(out);
+        tuner.cycle_done();
         // The solver reports 0 for a component the symmetry planes hold: it cancels between the
         // quarters of the full model (ImpactorSample).
         const Sample cur = sample_of(solver.impactor_sample());
@@ -385,6 +394,8 @@ HeadImpactResult run_validated_head_impact(const HeadImpactSpec& spec) {
     r.hourglass_share = e_int[n - 1] > 0.0 ? e_hg[n - 1] / e_int[n - 1] : 0.0;
     r.added_mass = sym * solver.added_mass();
     r.cycles = solver.cycles();
+    r.threads = tuner.team();
+    r.cycles_one_thread = tuner.cycles_single();
     r.end_time = solver.time();
     r.elements = model.mesh.num_elements();
     r.nodes = model.mesh.num_nodes();

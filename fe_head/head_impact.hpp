@@ -142,6 +142,8 @@ struct HeadImpactResult {
     /// set by the contact penalty, not by the padding.
     bool bottomed_out = false;
     std::size_t cycles = 0;
+    int threads = 1;                    ///< the full team of the run's loops
+    long cycles_one_thread = 0;         ///< cycles the tuner ran on one thread (thread_tuner.hpp)
     double wall_time = 0.0;             ///< s
     double end_time = 0.0;              ///< simulated time reached, s
     std::size_t elements = 0, nodes = 0;  ///< of the modelled part (padding and head)

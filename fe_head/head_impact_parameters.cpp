@@ -147,6 +147,15 @@ core::ParameterTable<SolverControls> make_solver_parameters() {
                [](S& s, double v) { s.mass_scaling_time_step = v; }, [](const S& s) { return s.mass_scaling_time_step; })
         .at_least(0.0)
         .at_most(1e-3);
+    t.integer("threads", "threads of one run's parallel loops; 0: OpenMP's default (OMP_NUM_THREADS, else every core). "
+                         "A run inside a doe or mesh_convergence sweep is single-threaded (the sweep runs cases side by side)",
+              [](S& s, std::int64_t v) { s.threads = static_cast<int>(v); }, [](const S& s) { return std::int64_t{s.threads}; })
+        .at_least(0)
+        .at_most(1024);
+    t.boolean("adaptive_threads",
+              "measure the run's speed with its threads and with one every second or so and use the faster (a busy process "
+              "beside the run can make a second thread a penalty); the results are the same bits either way",
+              [](S& s, bool v) { s.adaptive_threads = v; }, [](const S& s) { return s.adaptive_threads; });
     return t;
 }
 

@@ -47,6 +47,10 @@ struct SolverControls {
     /// added mass is reported and momentum is conserved when it is added.
     double mass_scaling_time_step = 0.0;
     ElementFormulation element = ElementFormulation::OnePoint;
+    /// Threads of the run's parallel loops, >= 0; 0 = OpenMP's default (omp_get_max_threads()).
+    int threads = 0;
+    /// Choose between those threads and one by measured speed as the run goes (thread_tuner.hpp).
+    bool adaptive_threads = true;
 
     /// Throws core::ParameterError ("solver.<key>: ...") for a value outside its declaration in
     /// solver_parameters() (head_impact_parameters.hpp), where the ranges above are declared.

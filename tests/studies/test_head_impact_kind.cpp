@@ -105,7 +105,7 @@ TEST(HeadImpactKind, BadUnitsTypesAndChoicesAreRefused) {
     expect_refused("[headform]\nkind = \"bowling_ball\"\n", {"bad.toml:5:", "headform.kind", "rigid_sphere"});
     expect_refused("[headform]\nvelocty = \"36 ft/s\"\n", {"bad.toml:5:", "velocity"});
     expect_refused("[solver]\nhourglass_form = \"none\"\n", {"bad.toml:5:", "solver.hourglass_form", "stiffness"});
-    expect_refused("[solver]\nelement = \"fully_integrated\"\n", {"bad.toml:5:", "solver.element", "selective_reduced"});
+    expect_refused("[solver]\nelement = \"two_point\"\n", {"bad.toml:5:", "solver.element", "selective_reduced"});
     expect_refused("[padding]\nedges = \"clamped\"\n", {"bad.toml:5:", "padding.edges", "fixed"});
 }
 

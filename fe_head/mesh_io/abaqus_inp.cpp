@@ -115,6 +115,8 @@ private:
     }
 
     void keyword(const Keyword& k, Location at, int depth) {
+        // An include is textual: the included lines continue the current keyword's data.
+        if (k.name == "INCLUDE") return include(required(k, "INPUT", at), at, depth);
         if (!pending_.empty()) {
             refuse(pending_at_, "element " + std::to_string(pending_.front()) + " lists " +
                                     std::to_string(pending_.size() - 1) + " of its 8 nodes and ends "
@@ -158,8 +160,6 @@ private:
             auto [it, fresh] = raw_.surfaces.try_emplace(set_);
             if (fresh) it->second.at = at;
             block_ = Block::Surface;
-        } else if (k.name == "INCLUDE") {
-            include(required(k, "INPUT", at), at, depth);
         } else if (k.name == "PART" || k.name == "END PART" || k.name == "ASSEMBLY" ||
                    k.name == "END ASSEMBLY" || k.name == "INSTANCE" || k.name == "END INSTANCE") {
             refuse(at, "*" + k.name + ": parts and assemblies are not supported; write the deck "
@@ -209,14 +209,16 @@ private:
     }
 
     void data(std::string_view line, Location at) {
+        if (block_ == Block::Skip) return;
         bool continued = false;
+        const auto f = fields(line, at, continued);
         switch (block_) {
             case Block::Skip: return;
-            case Block::Node: return node(fields(line, at, continued), at);
-            case Block::Element: return element(fields(line, at, continued), continued, at);
-            case Block::NodeSet: return set_members(fields(line, at, continued), at, true);
-            case Block::ElementSet: return set_members(fields(line, at, continued), at, false);
-            case Block::Surface: return surface(fields(line, at, continued), at);
+            case Block::Node: return node(f, at);
+            case Block::Element: return element(f, continued, at);
+            case Block::NodeSet: return set_members(f, at, true);
+            case Block::ElementSet: return set_members(f, at, false);
+            case Block::Surface: return surface(f, at);
         }
     }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <unordered_map>
 
 #include "core/error.hpp"
@@ -35,6 +36,12 @@ void sort_unique(std::vector<std::int32_t>& v) {
     v.erase(std::unique(v.begin(), v.end()), v.end());
 }
 
+std::string short_number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", v);
+    return buf;
+}
+
 std::string corner_list(const std::int64_t* nodes) {
     std::string s;
     for (int k = 0; k < 8; ++k) {
@@ -58,7 +65,8 @@ void check_element_shape(const RawMesh& raw, const ImportedMesh& out, std::size_
     const std::string head = raw.where(raw.element_at[e]) + ": element " +
                              std::to_string(raw.element_id[e]) + " (nodes " + corner_list(ids) + ")";
     const int w = shape.worst_corner;
-    const std::string corner = "corner " + std::to_string(w + 1) + " (node " + std::to_string(ids[w]) + ")";
+    const std::string corner = "corner " + std::to_string(w + 1) + ", node " + std::to_string(ids[w]) +
+                               " (scaled Jacobian " + short_number(shape.scaled_jacobian[w]) + ")";
     switch (shape.defect) {
         case HexDefect::Mirrored:
             throw Error(head + " is inverted: its Jacobian is negative at all 8 corners, so its "
@@ -68,12 +76,10 @@ void check_element_shape(const RawMesh& raw, const ImportedMesh& out, std::size_
                         "the mesh with outward-oriented elements");
         case HexDefect::Inverted:
             throw Error(head + " is inverted or folded: the Jacobian is negative at " + corner +
-                        " (scaled Jacobian " + std::to_string(shape.scaled_jacobian[w]) +
-                        "); a node lies on the wrong side of the element. Fix the mesh there");
+                        "; a node lies on the wrong side of the element. Fix the mesh there");
         case HexDefect::Degenerate:
-            throw Error(head + " is degenerate: zero volume at " + corner + " (scaled Jacobian " +
-                        std::to_string(shape.scaled_jacobian[w]) +
-                        "): a flat, collapsed or zero-volume hexahedron. crushpad needs 8 distinct "
+            throw Error(head + " is degenerate: zero volume at " + corner +
+                        ": a flat, collapsed or zero-volume hexahedron. crushpad needs 8 distinct "
                         "corners spanning a volume");
         case HexDefect::None: break;
     }

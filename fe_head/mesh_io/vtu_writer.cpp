@@ -27,12 +27,12 @@ void check_name(const fs::path& file, const std::string& name) {
     }
 }
 
-// Checks the field against n tuples; returns its value accessor's layout.
+// Checks the field against n tuples: layout, lengths, finite values.
 void check_field(const fs::path& file, const VtuField& f, std::size_t n, const char* where) {
     check_name(file, f.name);
     const std::string what = "writing " + file.string() + ": " + where + " field \"" + f.name + "\"";
-    if (f.components < 1 || f.components > 9)
-        throw Error(what + " has " + std::to_string(f.components) + " components (1..9)");
+    if (f.components < 1 || f.components > 64)
+        throw Error(what + " has " + std::to_string(f.components) + " components (1..64)");
     const auto c = static_cast<std::size_t>(f.components);
     if (f.symmetric_tensor && (f.components != 6 || f.arrays.size() != 6))
         throw Error(what + ": a symmetric tensor is 6 arrays xx yy zz xy yz zx");

@@ -75,8 +75,17 @@ public:
             }
             const std::string_view line = trim(text);
             if (line.empty() || line.starts_with("**")) continue;
-            if (line.front() == '*') keyword(parse_keyword(line), at, depth);
-            else data(line, at);
+            if (line.front() != '*') {
+                data(line, at);
+                continue;
+            }
+            // A keyword line ending in a comma continues on the next line.
+            std::string keyword_line(line);
+            while (keyword_line.back() == ',' && std::getline(in, text)) {
+                ++number;
+                keyword_line += trim(text);
+            }
+            keyword(parse_keyword(keyword_line), at, depth);
         }
         if (in.bad()) throw Error("error while reading " + file.string());
     }

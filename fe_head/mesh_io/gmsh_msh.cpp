@@ -84,7 +84,9 @@ public:
         if (raw_.element_id.empty() && max_dim_ >= 0 && max_dim_ < 3) {
             raw_.no_elements_hint = "the file has elements of dimension " + std::to_string(max_dim_) +
                                     " at most: mesh the volumes with hexahedra (gmsh -3 with "
-                                    "recombination)";
+                                    "recombination), and if physical groups are defined, put the "
+                                    "volumes in one too or set Mesh.SaveAll = 1 (Gmsh saves only "
+                                    "the elements of physical groups when there are any)";
         }
     }
 

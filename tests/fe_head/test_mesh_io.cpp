@@ -267,6 +267,29 @@ TEST(MeshIo, IncludedDataLinesBelongToTheKeywordBeforeTheInclude) {
     EXPECT_NE(e.find("bad_nodes.inp:2: z coordinate of node 2 \"zero\" is not a number"), std::string::npos) << e;
 }
 
+TEST(MeshIo, AKeywordLineMayContinueAfterATrailingComma) {
+    const fs::path file = write_temp("continued_keyword.inp",
+                                     "*NODE,\n   NSET = Corners\n1,0,0,0\n2,1,0,0\n3,1,1,0\n4,0,1,0\n"
+                                     "5,0,0,1\n6,1,0,1\n7,1,1,1\n8,0,1,1\n*ELEMENT, TYPE=C3D8,\n ELSET=one\n"
+                                     "1,1,2,3,4,5,6,7,8\n*ELSET, ELSET=TWO\n1\n");
+    const ImportedMesh m = read_mesh(file);
+    EXPECT_EQ(m.node_set("CORNERS").size(), 8u);
+    EXPECT_EQ(m.element_set("ONE").size(), 1u);
+    EXPECT_EQ(m.element_set("TWO").size(), 1u);
+}
+
+TEST(MeshIo, GmshSurfacesWithoutVolumesSayWhyThereAreNoElements) {
+    // Gmsh saves only physical groups' elements when there are any: a surface group alone.
+    const fs::path file = write_temp("surface_only.msh",
+                                     "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$PhysicalNames\n1\n2 1 \"TOP\"\n"
+                                     "$EndPhysicalNames\n$Entities\n0 0 1 0\n1 0 0 0 1 1 0 1 1 0\n$EndEntities\n"
+                                     "$Nodes\n1 4 1 4\n2 1 0 4\n1\n2\n3\n4\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n$EndNodes\n"
+                                     "$Elements\n1 1 1 1\n2 1 3 1\n1 1 2 3 4\n$EndElements\n");
+    const std::string e = error_of([&] { read_mesh(file); });
+    EXPECT_NE(e.find("surface_only.msh: the file defines no 8-node hexahedra"), std::string::npos) << e;
+    EXPECT_NE(e.find("Mesh.SaveAll = 1"), std::string::npos) << e;
+}
+
 TEST(HexCheck, ClassifiesCubesFoldsMirrorsAndFlats) {
     double x[8], y[8], z[8];
     for (int n = 0; n < 8; ++n) {

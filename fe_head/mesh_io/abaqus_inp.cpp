@@ -231,9 +231,13 @@ private:
         }
     }
 
+    std::int64_t id(std::string_view text, Location at, const char* what) const {
+        if (const auto v = to_id(text)) return *v;  // the messages are built only on failure
+        return parse_id(text, raw_.where(at), what);
+    }
+
     void node(const std::vector<std::string_view>& f, Location at) {
-        const std::string here = raw_.where(at);
-        const std::int64_t id = parse_id(f.front(), here, "node id");
+        const std::int64_t id = this->id(f.front(), at, "node id");
         if (f.size() != 4) {
             refuse(at, "node " + std::to_string(id) + " has " + std::to_string(f.size() - 1) +
                            " coordinates; a *NODE line is: id, x, y, z");
@@ -241,20 +245,18 @@ private:
         raw_.node_id.push_back(id);
         const char* axis[3] = {"x", "y", "z"};
         for (int i = 0; i < 3; ++i) {
+            const std::string_view text = f[static_cast<std::size_t>(i) + 1];
+            const auto v = to_real(text);
             raw_.coordinates.push_back(
-                parse_real(f[static_cast<std::size_t>(i) + 1], here,
-                           std::string(axis[i]) + " coordinate of node " + std::to_string(id)));
+                v ? *v : parse_real(text, raw_.where(at), std::string(axis[i]) + " coordinate of node " + std::to_string(id)));
         }
         raw_.node_at.push_back(at);
         if (!set_.empty()) raw_.node_sets[set_].push_back({id, at});
     }
 
     void element(const std::vector<std::string_view>& f, bool continued, Location at) {
-        const std::string here = raw_.where(at);
         if (pending_.empty()) pending_at_ = at;
-        for (const auto& field : f) {
-            pending_.push_back(parse_id(field, here, pending_.empty() ? "element id" : "node id"));
-        }
+        for (const auto& field : f) pending_.push_back(id(field, at, pending_.empty() ? "element id" : "node id"));
         const std::size_t n = pending_.size();
         if (n > 9) {
             refuse(at, "element " + std::to_string(pending_.front()) + " lists " + std::to_string(n - 1) +

@@ -134,6 +134,11 @@ private:
 
     std::int64_t count(std::string_view t, const char* what) { return parse_count(t, here(), what); }
 
+    std::int64_t id(std::string_view t, const char* what) const {
+        if (const auto v = to_id(t)) return *v;  // the message is built only on failure
+        return parse_id(t, here(), what);
+    }
+
     void expect_end(const std::string& section) {
         const std::string end = "$End" + section;
         const auto line = trim(next_line(end.c_str()));
@@ -230,7 +235,7 @@ private:
             const std::int64_t n = count(t[3], "number of nodes in the block");
             const std::size_t first = raw_.node_id.size();
             each_token(n, "a node tag", [&](std::string_view tok, std::int64_t) {
-                raw_.node_id.push_back(parse_id(tok, here(), "node tag"));
+                raw_.node_id.push_back(id(tok, "node tag"));
                 raw_.node_at.push_back(at());
             });
             const std::int64_t per_node = 3 + (parametric ? dim : 0);
@@ -238,9 +243,10 @@ private:
                 const std::int64_t c = k % per_node;
                 if (c >= 3) return;  // parametric coordinates
                 const std::size_t node = first + static_cast<std::size_t>(k / per_node);
+                const auto v = to_real(tok);  // the message is built only on failure
                 raw_.coordinates.push_back(
-                    parse_real(tok, here(), std::string(1, "xyz"[c]) + " coordinate of node " +
-                                                std::to_string(raw_.node_id[node])));
+                    v ? *v : parse_real(tok, here(), std::string(1, "xyz"[c]) + " coordinate of node " +
+                                                         std::to_string(raw_.node_id[node])));
             });
             seen += n;
         }
@@ -291,6 +297,7 @@ private:
                             group_name(2, phys.front()) + "\": a surface must be made of quadrangles "
                             "(type 3), the faces of the hexahedra");
             }
+            std::vector<std::int64_t> node_tags;
             for (std::int64_t e = 0; e < n; ++e) {
                 const auto f = split_blanks(next_line("an element line: tag node ..."));
                 if (kind && f.size() != static_cast<std::size_t>(kind->nodes) + 1) {
@@ -299,10 +306,9 @@ private:
                                 std::to_string(kind->nodes) + " nodes");
                 }
                 if (dim < 3 && phys.empty()) continue;  // in no physical group: ignored
-                const std::string h = here();
-                const std::int64_t tag = parse_id(f[0], h, "element tag");
-                std::vector<std::int64_t> node_tags;
-                for (std::size_t k = 1; k < f.size(); ++k) node_tags.push_back(parse_id(f[k], h, "node tag"));
+                const std::int64_t tag = id(f[0], "element tag");
+                node_tags.clear();
+                for (std::size_t k = 1; k < f.size(); ++k) node_tags.push_back(id(f[k], "node tag"));
                 element(static_cast<int>(dim), tag, node_tags, phys, hex);
             }
             seen += n;

@@ -61,7 +61,27 @@ std::string where(const std::filesystem::path& file, std::int64_t line) {
     return file.string() + ":" + std::to_string(line);
 }
 
+std::optional<double> to_real(std::string_view text) {
+    text = trim(text);
+    if (!text.empty() && text.front() == '+') {
+        text.remove_prefix(1);
+        if (text.empty() || text.front() == '+' || text.front() == '-') return std::nullopt;
+    }
+    if (text.find_first_of("dDnNiI") != std::string_view::npos) return std::nullopt;  // the slow path decides
+    double value = 0.0;
+    const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(value)) return std::nullopt;
+    return value;
+}
+
+std::optional<std::int64_t> to_id(std::string_view text) {
+    const auto value = to_integer(text);
+    if (!value || *value < 1 || *value > std::numeric_limits<std::int32_t>::max()) return std::nullopt;
+    return value;
+}
+
 double parse_real(std::string_view text, const std::string& at, std::string_view what) {
+    if (const auto v = to_real(text)) return *v;
     text = trim(text);
     if (is_non_finite_text(text)) {
         throw Error(at + ": " + std::string(what) + " is \"" + std::string(text) +

@@ -20,6 +20,10 @@ std::vector<std::string_view> split_blanks(std::string_view s);
 /// "<file>:<line>".
 std::string where(const std::filesystem::path& file, std::int64_t line);
 
+/// The fast paths of parse_real and parse_id: the value, or nullopt where those would throw.
+std::optional<double> to_real(std::string_view text);
+std::optional<std::int64_t> to_id(std::string_view text);
+
 /// A finite decimal number ("1", "-1.5e3", "+.5", "1.d0" as Fortran writes it); throws Error
 /// "<at>: <what> "<text>" is not a number" (or "... is NaN/infinite" for nan and inf).
 double parse_real(std::string_view text, const std::string& at, std::string_view what);

@@ -290,6 +290,26 @@ TEST(MeshIo, GmshSurfacesWithoutVolumesSayWhyThereAreNoElements) {
     EXPECT_NE(e.find("Mesh.SaveAll = 1"), std::string::npos) << e;
 }
 
+std::string cube_with_node_8(const std::string& coordinates) {
+    return "*NODE\n1,0,0,0\n2,1,0,0\n3,1,1,0\n4,0,1,0\n5,0,0,1\n6,1,0,1\n7,1,1,1\n8," + coordinates +
+           "\n*ELEMENT,TYPE=C3D8\n1,1,2,3,4,5,6,7,8\n";
+}
+
+TEST(MeshIo, NumbersAsDecksWriteThem) {
+    const ImportedMesh m = read_mesh(write_temp("numbers.inp", cube_with_node_8("+0.0D0, 1.0E+00, .1D1")));
+    EXPECT_EQ(m.mesh.x[7], 0.0);
+    EXPECT_EQ(m.mesh.y[7], 1.0);
+    EXPECT_EQ(m.mesh.z[7], 1.0);
+    for (const auto& [coordinates, words] :
+         {std::pair{"0, 1, -Inf", "z coordinate of node 8 is \"-Inf\"; coordinates must be finite"},
+          {"0, 1e999, 1", "y coordinate of node 8 \"1e999\" is out of the range of a double"},
+          {"+-0, 1, 1", "x coordinate of node 8 \"+-0\" is not a number"},
+          {"0, 1, 1 1", "z coordinate of node 8 \"1 1\" is not a number"}}) {
+        const std::string e = error_of([&] { read_mesh(write_temp("bad_number.inp", cube_with_node_8(coordinates))); });
+        EXPECT_NE(e.find("bad_number.inp:9: " + std::string(words)), std::string::npos) << e;
+    }
+}
+
 TEST(HexCheck, ClassifiesCubesFoldsMirrorsAndFlats) {
     double x[8], y[8], z[8];
     for (int n = 0; n < 8; ++n) {

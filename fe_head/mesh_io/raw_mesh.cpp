@@ -31,6 +31,12 @@ IdMap dense_ids(const RawMesh& raw, const std::vector<std::int64_t>& ids,
     return map;
 }
 
+// "<file>:<line>: " of a set's first definition ("" when unknown).
+std::string defined_at(const RawMesh& raw, const std::map<std::string, Location>& at, const std::string& name) {
+    const auto it = at.find(name);
+    return it == at.end() ? "" : raw.where(it->second) + ": ";
+}
+
 void sort_unique(std::vector<std::int32_t>& v) {
     std::sort(v.begin(), v.end());
     v.erase(std::unique(v.begin(), v.end()), v.end());
@@ -253,11 +259,11 @@ ImportedMesh build_mesh(const RawMesh& raw, double length_scale) {
 
     for (const auto& [name, members] : raw.node_sets) {
         out.node_sets[name] = resolve_members(raw, node_map, members, "node", "node set", name);
-        if (members.empty()) out.warnings.push_back("node set \"" + name + "\" is empty");
+        if (members.empty()) out.warnings.push_back(defined_at(raw, raw.node_set_at, name) + "node set \"" + name + "\" is empty");
     }
     for (const auto& [name, members] : raw.element_sets) {
         out.element_sets[name] = resolve_members(raw, element_map, members, "element", "element set", name);
-        if (members.empty()) out.warnings.push_back("element set \"" + name + "\" is empty");
+        if (members.empty()) out.warnings.push_back(defined_at(raw, raw.element_set_at, name) + "element set \"" + name + "\" is empty");
     }
     for (const auto& [name, in] : raw.surfaces) {
         std::vector<ElementFace> faces;
@@ -283,7 +289,7 @@ ImportedMesh build_mesh(const RawMesh& raw, double length_scale) {
         surface.nodes = resolve_members(raw, node_map, in.nodes, "node", "surface", name);
         for (const Face& f : surface.faces) surface.nodes.insert(surface.nodes.end(), f.begin(), f.end());
         sort_unique(surface.nodes);
-        if (surface.nodes.empty()) out.warnings.push_back("surface \"" + name + "\" is empty");
+        if (surface.nodes.empty()) out.warnings.push_back(raw.where(in.at) + ": surface \"" + name + "\" is empty");
         out.surfaces[name] = std::move(surface);
     }
     return out;

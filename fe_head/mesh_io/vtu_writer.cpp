@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -87,8 +88,9 @@ void write_file(const fs::path& file, Body&& body) {
         fs::create_directories(file.parent_path(), ec);
         if (ec) throw Error("cannot create the directory of " + file.string() + ": " + ec.message());
     }
+    static std::atomic<unsigned> counter{0};  // unique per process and call
     fs::path temp = file;
-    temp += ".tmp-" + std::to_string(::getpid());
+    temp += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
     try {
         std::ofstream out(temp, std::ios::binary);
         if (!out) throw Error("cannot write " + file.string() + " (cannot create " + temp.string() + ")");
@@ -217,7 +219,11 @@ void write_pvd(const fs::path& file, std::span<const PvdEntry> entries) {
                "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
                "  <Collection>\n";
         for (const auto& e : entries) {
-            const fs::path shown = e.file.is_absolute() ? e.file.lexically_relative(fs::absolute(dir)) : e.file;
+            fs::path shown = e.file;
+            if (e.file.is_absolute()) {
+                shown = e.file.lexically_relative(fs::absolute(dir.empty() ? fs::path(".") : dir));
+                if (shown.empty()) shown = e.file;  // no relative path (another root): keep it absolute
+            }
             out << "    <DataSet timestep=\"";
             put(out, e.time);
             out << "\" group=\"\" part=\"0\" file=\"" << xml_escape(shown.generic_string()) << "\"/>\n";

@@ -247,7 +247,7 @@ TEST(MeshIo, WarnsOfUnusedNodesAndEmptySets) {
     const ImportedMesh m = read_mesh(file);
     ASSERT_EQ(m.warnings.size(), 2u);
     EXPECT_NE(m.warnings[0].find("1 of the 9 nodes belong to no element"), std::string::npos) << m.warnings[0];
-    EXPECT_NE(m.warnings[1].find("\"NOTHING\" is empty"), std::string::npos) << m.warnings[1];
+    EXPECT_NE(m.warnings[1].find("unused.inp:13: node set \"NOTHING\" is empty"), std::string::npos) << m.warnings[1];
     EXPECT_EQ(m.node_set("REF"), (std::vector<std::int32_t>{8}));
 }
 

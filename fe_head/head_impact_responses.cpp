@@ -21,7 +21,7 @@ const std::vector<Response>& table() {
         {{"hic15", "", "HIC with a 15 ms window"}, [](const auto& r) { return r.hic15.hic; }},
         {{"peak_g", "g", "peak head resultant acceleration"}, [](const auto& r) { return r.peak_g; }},
         {{"max_crush_m", "m", "largest head depth below the undeformed face"}, [](const auto& r) { return r.max_crush; }},
-        {{"rebound_velocity_m_s", "m/s", "final head velocity away from the padding"},
+        {{"rebound_velocity_m_s", "m/s", "final head velocity along the impact direction, reversed: positive away from the padding (the rebound; a tangential part of an oblique strike counts only as far as it lies along the impact direction)"},
          [](const auto& r) { return r.rebound_velocity; }},
         {{"velocity_change_m_s", "m/s", "head velocity change"}, [](const auto& r) { return r.velocity_change; }},
         {{"permanent_set_m", "m", "permanent depth of the face at the impact point"},

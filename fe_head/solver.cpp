@@ -205,7 +205,7 @@ void Solver::check_elements(const ElementLoopSummary& loop, double dt_next) cons
         if (controls_.element != ElementFormulation::OnePoint)
             throw Error(element_location(el, nodes_, e) + " inverted at an integration point (negative "
                         "Jacobian)" + at + ": the padding is distorted further than the "
-                        "fully integrated element can follow; use a finer mesh, a crushable foam "
+                        "eight-point (selective_reduced or fully_integrated) element can follow; use a finer mesh, a crushable foam "
                         "with a densification branch, or the one-point element (solver.element)");
         throw Error(element_location(el, nodes_, e) + " inverted (negative Jacobian)" + at +
                     ": the padding is crushed further than the mesh can follow; use a crushable "

@@ -124,6 +124,28 @@ TEST(FeCrushCurves, AMaterialThatCannotMeetTheLimitSaysSo) {
     EXPECT_GT(p.value, 1000.0);
 }
 
+// A verdict is only as good as its run: with an energy-balance limit no run can meet, every run is
+// INVALID and no thickness is reported as a result; the point says why.
+TEST(FeCrushCurves, APointWhoseRunIsInvalidIsNotAResult) {
+    TempDir dir;
+    FeCrushSpec spec = spec_for(dir, "0.2 MPa");
+    write_text(dir / "foam.toml", foam_model("0.2 MPa") + "\n[quality]\nmax_energy_error = 0.0\n");
+    spec.velocities = {6.0};
+    const FeCrushResult r = compute_fe_crush_curves(spec);
+    const doe::RootResult& p = r.curves[0].points[0];
+    EXPECT_FALSE(p.converged);
+    EXPECT_NE(p.message.find("INVALID, not a result"), std::string::npos) << p.message;
+    EXPECT_NE(p.message.find("energy"), std::string::npos) << p.message;
+    EXPECT_EQ(r.invalid, 1);
+    // The same search with the default limits converges (the runs are valid).
+    write_text(dir / "foam.toml", foam_model("0.2 MPa"));
+    std::filesystem::remove_all(dir.path() / "fe_runs.csv");
+    std::filesystem::remove_all(dir.path() / "fe_models.fingerprint");
+    const FeCrushResult ok = compute_fe_crush_curves(spec);
+    EXPECT_TRUE(ok.curves[0].points[0].converged) << ok.curves[0].points[0].message;
+    EXPECT_EQ(ok.invalid, 0);
+}
+
 TEST(FeCrushCurves, BadFeInputIsRefusedNamingTheKey) {
     TempDir dir;
     write_text(dir / "foam.toml", foam_model("0.2 MPa"));

@@ -44,15 +44,17 @@ public:
         for (const auto& m : spec.materials) names.push_back(m.name);
         factors_ = {doe::Factor::categorical("material", names), doe::Factor::continuous("velocity", 0.0, 1e3, "m/s"),
                     doe::Factor::continuous("thickness", 0.0, 1e3, "m")};
-        for (const doe::CaseRecord& r : doe::read_case_table(spec.cache, factors_, {response_})) {
+        for (const doe::CaseRecord& r : doe::read_case_table(spec.cache, factors_, {response_, bottomed})) {
             stored_[key(r.input.choice("material"), r.input.value("velocity"), r.input.value("thickness"))] = r;
             next_index_ = std::max(next_index_, r.input.index + 1);
         }
-        writer_ = std::make_unique<doe::CaseTableWriter>(spec.cache, factors_, std::vector<std::string>{response_});
+        writer_ = std::make_unique<doe::CaseTableWriter>(spec.cache, factors_, std::vector<std::string>{response_, bottomed});
     }
 
-    // The response of a run, from the table or by running it.
-    double get(const std::string& material, double velocity, double thickness, const std::function<double()>& run) {
+    // The response of a run, from the table or by running it. A run that bottomed out counts as
+    // too thin whatever its HIC (set by the backing's penalty, not by the padding).
+    double get(const std::string& material, double velocity, double thickness,
+               const std::function<core::ModelOutput()>& run) {
         const std::string k = key(material, velocity, thickness);
         {
             std::lock_guard<std::mutex> lock(mutex_);
@@ -60,7 +62,7 @@ public:
             if (it != stored_.end()) {
                 ++reused_;
                 if (it->second.status != doe::CaseStatus::Ok) throw Error(it->second.error);
-                return it->second.responses.scalars.at(response_);
+                return response_of(it->second);
             }
         }
         doe::CaseRecord rec;
@@ -68,10 +70,11 @@ public:
         rec.input.choices = {{"material", material}};
         const auto start = std::chrono::steady_clock::now();
         std::string error;
-        double value = std::nan("");
         try {
-            value = run();
-            rec.responses.scalars[response_] = value;
+            const core::ModelOutput out = run();
+            rec.responses.scalars[response_] = out.scalars.at(response_);
+            rec.responses.scalars[bottomed] = out.scalars.count(bottomed) ? out.scalars.at(bottomed) : 0.0;
+            rec.responses.quality = out.quality;
         } catch (const std::exception& e) {
             error = e.what();
             rec.status = doe::CaseStatus::Failed;
@@ -86,12 +89,20 @@ public:
             stored_[k] = rec;
         }
         if (!error.empty()) throw Error(error);
-        return value;
+        return response_of(rec);
+    }
+
+    // The quality of the run at that point (valid when it was never run: the search's own result).
+    core::Quality quality(const std::string& material, double velocity, double thickness) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        const auto it = stored_.find(key(material, velocity, thickness));
+        return it == stored_.end() ? core::Quality{} : it->second.responses.quality;
     }
 
     // As get(), but a run that fails (the padding crushed flat: an inverted element) counts as
     // a HIC far above any limit, so that the search moves on to thicker padding.
-    double get_or_failed(const std::string& material, double velocity, double thickness, const std::function<double()>& run) {
+    double get_or_failed(const std::string& material, double velocity, double thickness,
+                         const std::function<core::ModelOutput()>& run) {
         try {
             return get(material, velocity, thickness, run);
         } catch (const Error&) {
@@ -106,6 +117,12 @@ public:
     int reused() const { return reused_; }
 
 private:
+    static constexpr const char* bottomed = "bottomed_out";
+    double response_of(const doe::CaseRecord& r) const {
+        const auto b = r.responses.scalars.find(bottomed);
+        if (b != r.responses.scalars.end() && b->second > 0.5) return failed_run_hic;
+        return r.responses.scalars.at(response_);
+    }
     static std::string key(const std::string& material, double velocity, double thickness) {
         char buf[96];
         std::snprintf(buf, sizeof buf, "|%a|%a", velocity, thickness);
@@ -175,7 +192,7 @@ FeCrushResult compute_fe_crush_curves(const FeCrushSpec& spec) {
                         core::ParameterPoint point;
                         point.numbers = {{spec.thickness_key, thickness}, {spec.velocity_key, v}};
                         try {
-                            return model->evaluate(point).scalars.at(spec.response);
+                            return model->evaluate(point);
                         } catch (const core::ParameterError& e) {
                             char label[160];
                             std::snprintf(label, sizeof label, "%s (%.4g m at %.4g m/s)", model->label().c_str(), thickness, v);
@@ -199,7 +216,18 @@ FeCrushResult compute_fe_crush_curves(const FeCrushSpec& spec) {
     const std::vector<doe::RootResult> roots = doe::find_roots(problems, spec.threads);
     std::size_t k = 0;
     for (auto& c : result.curves)
-        for (std::size_t i = 0; i < c.velocity.size(); ++i) c.points.push_back(passing_side(roots[k++], c.hic, spec.hic_tolerance));
+        for (std::size_t i = 0; i < c.velocity.size(); ++i) {
+            doe::RootResult p = passing_side(roots[k++], c.hic, spec.hic_tolerance);
+            // The thickness found is a result only when its own run is (a verdict is only as good
+            // as its run): an invalid run's HIC is set by a numerical parameter.
+            const core::Quality q = cache.quality(c.material, c.velocity[i], p.x);
+            if (p.converged && !q.valid) {
+                p.converged = false;
+                p.message = "the run at " + std::to_string(p.x) + " m is INVALID, not a result: " + q.text();
+                ++result.invalid;
+            }
+            c.points.push_back(std::move(p));
+        }
     result.runs = cache.runs();
     result.failed = cache.failed();
     result.reused = cache.reused();

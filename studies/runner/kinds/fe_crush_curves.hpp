@@ -49,13 +49,15 @@ struct FeCrushResult {
     int runs = 0;         ///< FE runs made in this call
     int reused = 0;       ///< taken from the cache
     int failed = 0;       ///< runs that failed (the padding crushed flat), counted as HIC 1e7
+    int invalid = 0;      ///< points whose run is invalid: reported as not converged, with why
     double wall_time = 0.0;
 };
 
 /// Checks the model files and keys (Error naming what is wrong) without running anything.
 void check_fe_crush(const FeCrushSpec& spec);
 
-/// Runs the searches. A converged point has HIC within hic_tolerance of the limit or, where HIC
+/// Runs the searches. A run that bottomed out counts as too thin (HIC 1e7), and a point whose own
+/// run is invalid (core::Quality) is not converged, its message saying why. A converged point has HIC within hic_tolerance of the limit or, where HIC
 /// jumps across the limit within thickness_tolerance, is the thinnest evaluated thickness at and
 /// above which every evaluated thickness passes (value: its HIC). A run that fails (an inverted element: the
 /// padding crushed flat) counts as HIC 1e7, i.e. too thin. A search that cannot bracket the

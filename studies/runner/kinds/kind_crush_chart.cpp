@@ -226,7 +226,7 @@ nlohmann::json fe_json(const FeCrushResult& fe) {
         }
         curves.push_back({{"material", c.material}, {"limit", c.limit}, {"hic_limit", c.hic}, {"points", points}});
     }
-    return {{"curves", curves}, {"fe_runs", fe.runs}, {"reused_runs", fe.reused}, {"failed_runs", fe.failed}, {"wall_time_s", fe.wall_time}};
+    return {{"curves", curves}, {"fe_runs", fe.runs}, {"reused_runs", fe.reused}, {"failed_runs", fe.failed}, {"invalid_points", fe.invalid}, {"wall_time_s", fe.wall_time}};
 }
 
 std::string fe_report(const CrushChartInputs& inputs, const FeCrushResult& fe) {
@@ -238,7 +238,9 @@ std::string fe_report(const CrushChartInputs& inputs, const FeCrushResult& fe) {
     for (const auto& m : inputs.fe.materials) md += "- " + m.name + ": `" + m.model.string() + "`\n";
     md += "\n" + std::to_string(fe.runs) + " FE runs in " + fmt("%.1f", fe.wall_time) + " s of wall time (" +
           std::to_string(fe.reused) + " reused from fe_runs.csv; " + std::to_string(fe.failed) +
-          " failed, the padding crushed flat, and counted as failing the limit). Each point keeps HIC within the tolerance "
+          " failed, the padding crushed flat, and counted as failing the limit; a run that bottomed out counts as failing "
+          "it too; " + std::to_string(fe.invalid) + " points whose own run is INVALID are left out, not results, with "
+          "the reasons in the table below). Each point keeps HIC within the tolerance "
           "of the limit or, where HIC jumps across the limit within the thickness tolerance (a padding on the verge "
           "of bottoming out), is the thinnest padding tried at and above which every one tried passes. Drawn on the chart as points joined by lines; "
           "data per curve in fe_crush_<material>_<limit>.csv.\n\n";

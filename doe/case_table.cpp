@@ -94,7 +94,7 @@ std::string quality_field(const core::Quality& quality) {
 // The quality column back into a core::Quality.
 bool parse_quality(const std::string& text, core::Quality& quality) {
     quality = core::Quality{};
-    if (text == "valid") return true;
+    if (text == "valid" || text == "-") return true;  // "-": a failed case has no run to judge
     const std::string prefix = "invalid: ";
     if (text.rfind(prefix, 0) != 0) return false;
     std::size_t start = prefix.size();
@@ -270,7 +270,9 @@ void CaseTableWriter::append(const CaseRecord& record) {
         line += ',';
         line += number(found == record.responses.scalars.end() ? std::nan("") : found->second);
     }
-    line += ',' + quoted(quality_field(record.responses.quality)) + ',' + quoted(record.error) + '\n';
+    // A failed case has no run whose quality could be stated: "-", not "valid".
+    const std::string quality = record.status == CaseStatus::Ok ? quality_field(record.responses.quality) : "-";
+    line += ',' + quoted(quality) + ',' + quoted(record.error) + '\n';
     const std::lock_guard lock(mutex_);
     write_fully(fd_, line, file_);
 }

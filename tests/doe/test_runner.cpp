@@ -95,6 +95,18 @@ TEST(Runner, RecordsFailuresAndGoesOn) {
             EXPECT_EQ(s.responses.scalars.at("y"), c.responses.scalars.at("y"));
         }
     }
+    // A failed case has no run whose quality could be stated: its quality column reads "-".
+    {
+        std::ifstream in(case_table_path(dir));
+        int dashes = 0;
+        for (std::string line; std::getline(in, line);)
+            if (line.find(",failed,") != std::string::npos) {
+                EXPECT_NE(line.find(",-,"), std::string::npos) << line;
+                EXPECT_EQ(line.find(",valid,"), std::string::npos) << line;
+                ++dashes;
+            }
+        EXPECT_EQ(dashes, 4);
+    }
     // A rerun reuses everything; with retry_failed only the failures are computed again.
     EXPECT_EQ(run_sweep(design, failing, options).computed, 0);
     options.retry_failed = true;

@@ -101,8 +101,8 @@ TEST(Runner, RecordsFailuresAndGoesOn) {
         int dashes = 0;
         for (std::string line; std::getline(in, line);)
             if (line.find(",failed,") != std::string::npos) {
-                EXPECT_NE(line.find(",-,"), std::string::npos) << line;
-                EXPECT_EQ(line.find(",valid,"), std::string::npos) << line;
+                EXPECT_NE(line.find(",\"-\","), std::string::npos) << line;
+                EXPECT_EQ(line.find("valid"), std::string::npos) << line;
                 ++dashes;
             }
         EXPECT_EQ(dashes, 4);

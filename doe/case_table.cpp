@@ -164,8 +164,8 @@ ParsedTable parse_table(const std::string& content, const std::filesystem::path&
                 throw Error(file.string() + ": its header\n  " + line +
                             "\ndoes not match this study's\n  " + header +
                             "\n(the factors or responses changed, or the table was written before cases "
-                            "carried their quality): write to a new results directory or delete the old "
-                            "cases.csv");
+                            "carried their quality): it is kept as it is; write this study to a new results "
+                            "directory (--out NEW_DIR)");
             table.has_header = true;
         } else {
             CaseRecord record;

@@ -53,7 +53,9 @@ core::LineChart convergence_chart(const StudyFile& study, const ConvergenceInput
     c.title = study.name + ": " + in.responses[r] + " against " + in.key.path;
     c.x_label = in.key.path + (mm ? " (mm)" : " (" + std::string(core::si_unit(in.key.dimension)) + ")");
     c.y_label = in.responses[r] + (unit.empty() ? "" : " (" + unit + ")");
-    c.log_x = true;
+    // Linear in the element size from 0: where a converging series heads as h -> 0, and its
+    // Richardson extrapolation drawn there.
+    c.x_range = std::make_pair(0.0, 1.08 * in.sizes.front() * scale);
     for (std::size_t v = 0; v < series.size(); ++v) {
         core::Series valid{series[v].label, {}, {}, core::LineStyle::LinePoints, static_cast<int>(v)};
         core::Series invalid{series[v].label + ": invalid runs (not results)", {}, {}, core::LineStyle::Points, static_cast<int>(v)};
@@ -65,10 +67,22 @@ core::LineChart convergence_chart(const StudyFile& study, const ConvergenceInput
         }
         if (!valid.x.empty()) c.series.push_back(valid);
         if (!invalid.x.empty()) c.series.push_back(invalid);
+        if (r == 0 && series[v].extrapolated)
+            c.series.push_back({series[v].label + ": Richardson extrapolation", {0.0}, {*series[v].extrapolated},
+                                core::LineStyle::Points, static_cast<int>(v)});
     }
     if (r == 0 && !in.reference_label.empty()) {
-        c.series.push_back({in.reference_label, {in.sizes.back() * scale, in.sizes.front() * scale},
+        c.series.push_back({in.reference_label, {0.0, in.sizes.front() * scale},
                             {in.reference_value, in.reference_value}, core::LineStyle::Dashed, 7});
+    }
+    // Room above the data for the legend (top right), about 8.5% of the height an entry.
+    double lo = INFINITY, hi = -INFINITY;
+    for (const core::Series& s : c.series)
+        for (double y : s.y) lo = std::min(lo, y), hi = std::max(hi, y);
+    if (std::isfinite(lo) && std::isfinite(hi)) {
+        const double share = std::min(0.6, 0.085 * static_cast<double>(c.series.size()) + 0.04);
+        const double span = hi > lo ? hi - lo : std::max(std::abs(hi), 1.0);
+        c.y_range = std::make_pair(std::min(0.0, lo - 0.05 * span), hi + span * share / (1.0 - share));
     }
     return c;
 }

@@ -88,7 +88,7 @@ void check_model_fingerprints(const std::filesystem::path& file,
     stored << in.rdbuf();
     if (stored.str() == expected) return;
     throw Error(file.parent_path().string() + " holds results of another version of the model(s) or of crushpad: stored\n" + stored.str() +
-                "now\n" + expected + "delete that directory to recompute, or run with --out DIR");
+                "now\n" + expected + "they are kept as they are; to compute this version, run with --out NEW_DIR");
 }
 
 }  // namespace crushpad::studies

@@ -52,7 +52,9 @@ core::LineChart convergence_chart(const StudyFile& study, const ConvergenceInput
     core::LineChart c;
     c.title = study.name + ": " + in.responses[r] + " against " + in.key.path;
     c.x_label = in.key.path + (mm ? " (mm)" : " (" + std::string(core::si_unit(in.key.dimension)) + ")");
-    c.y_label = in.responses[r] + (unit.empty() ? "" : " (" + unit + ")");
+    // A length response (crush, set) is read in mm.
+    const double y_scale = unit == "m" ? 1e3 : 1.0;
+    c.y_label = in.responses[r] + (unit.empty() ? "" : " (" + std::string(unit == "m" ? "mm" : unit) + ")");
     // Linear in the element size from 0: where a converging series heads as h -> 0, and its
     // Richardson extrapolation drawn there.
     c.x_range = std::make_pair(0.0, 1.08 * in.sizes.front() * scale);
@@ -63,12 +65,12 @@ core::LineChart convergence_chart(const StudyFile& study, const ConvergenceInput
             if (!run.ok) continue;
             auto& s = run.quality.valid ? valid : invalid;
             s.x.push_back(run.size * scale);
-            s.y.push_back(run.values[r]);
+            s.y.push_back(run.values[r] * y_scale);
         }
         if (!valid.x.empty()) c.series.push_back(valid);
         if (!invalid.x.empty()) c.series.push_back(invalid);
         if (r == 0 && series[v].extrapolated)
-            c.series.push_back({series[v].label + ": Richardson extrapolation", {0.0}, {*series[v].extrapolated},
+            c.series.push_back({series[v].label + ": Richardson extrapolation", {0.0}, {*series[v].extrapolated * y_scale},
                                 core::LineStyle::Points, static_cast<int>(v)});
     }
     if (r == 0 && !in.reference_label.empty()) {
@@ -81,8 +83,16 @@ core::LineChart convergence_chart(const StudyFile& study, const ConvergenceInput
         for (double y : s.y) lo = std::min(lo, y), hi = std::max(hi, y);
     if (std::isfinite(lo) && std::isfinite(hi)) {
         const double share = std::min(0.6, 0.085 * static_cast<double>(c.series.size()) + 0.04);
-        const double span = hi > lo ? hi - lo : std::max(std::abs(hi), 1.0);
-        c.y_range = std::make_pair(std::min(0.0, lo - 0.05 * span), hi + span * share / (1.0 - share));
+        // A response spanning decades (an invalid run's HIC of 30,000 beside valid ones of 500)
+        // is drawn on a log scale so that every run stays readable.
+        c.log_y = lo > 0.0 && hi / lo > 30.0;
+        if (c.log_y) {
+            const double l = std::log10(lo), h = std::log10(hi), span = h - l;
+            c.y_range = std::make_pair(std::pow(10.0, l - 0.05 * span), std::pow(10.0, h + span * share / (1.0 - share)));
+        } else {
+            const double span = hi > lo ? hi - lo : std::max(std::abs(hi), 1.0);
+            c.y_range = std::make_pair(std::min(0.0, lo - 0.05 * span), hi + span * share / (1.0 - share));
+        }
     }
     return c;
 }

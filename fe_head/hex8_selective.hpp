@@ -95,6 +95,17 @@ inline void bbar_rate_of_deformation(const double l[3][3], double mean_dilatatio
     d[5] = 0.5 * (l[2][0] + l[0][2]);
 }
 
+/// Adds one point's weighted stress (w sigma, Voigt) on its gradient bg to the corner forces:
+/// f_iI -= (w sigma)_ij bg[j][I].
+inline void add_point_stress_forces(double sxx, double syy, double szz, double sxy, double syz, double szx,
+                                    const double (&bg)[3][8], double fx[8], double fy[8], double fz[8]) {
+    for (int n = 0; n < 8; ++n) {
+        fx[n] -= sxx * bg[0][n] + sxy * bg[1][n] + szx * bg[2][n];
+        fy[n] -= sxy * bg[0][n] + syy * bg[1][n] + syz * bg[2][n];
+        fz[n] -= szx * bg[0][n] + syz * bg[1][n] + szz * bg[2][n];
+    }
+}
+
 /// Corner forces of the point stresses s[g] (Voigt) and a viscous pressure qv with B-bar:
 /// f_iI = -sum_g w_g dev(s_g)_ij b_g[j][I] - V (p_mean - qv) bbar[i][I], p_mean the
 /// volume-weighted mean of the point pressures tr(s_g) / 3. It is the force whose power
@@ -109,13 +120,7 @@ inline void stress_forces(const double s[points][6], const double w[points],
         pw += w[g] * p;
         const double sxx = (s[g][0] - p) * w[g], syy = (s[g][1] - p) * w[g],
                      szz = (s[g][2] - p) * w[g];
-        const double sxy = s[g][3] * w[g], syz = s[g][4] * w[g], szx = s[g][5] * w[g];
-        const double(&bg)[3][8] = b[g];
-        for (int n = 0; n < 8; ++n) {
-            fx[n] -= sxx * bg[0][n] + sxy * bg[1][n] + szx * bg[2][n];
-            fy[n] -= sxy * bg[0][n] + syy * bg[1][n] + syz * bg[2][n];
-            fz[n] -= szx * bg[0][n] + syz * bg[1][n] + szz * bg[2][n];
-        }
+        add_point_stress_forces(sxx, syy, szz, s[g][3] * w[g], s[g][4] * w[g], s[g][5] * w[g], b[g], fx, fy, fz);
     }
     const double pv = pw - qv * volume;
     for (int n = 0; n < 8; ++n) {
@@ -133,14 +138,8 @@ inline void full_stress_forces(const double s[points][6], const double w[points]
                                double fz[8]) {
     for (int n = 0; n < 8; ++n) fx[n] = fy[n] = fz[n] = 0.0;
     for (int g = 0; g < points; ++g) {
-        const double sxx = (s[g][0] - qv) * w[g], syy = (s[g][1] - qv) * w[g], szz = (s[g][2] - qv) * w[g];
-        const double sxy = s[g][3] * w[g], syz = s[g][4] * w[g], szx = s[g][5] * w[g];
-        const double(&bg)[3][8] = b[g];
-        for (int n = 0; n < 8; ++n) {
-            fx[n] -= sxx * bg[0][n] + sxy * bg[1][n] + szx * bg[2][n];
-            fy[n] -= sxy * bg[0][n] + syy * bg[1][n] + syz * bg[2][n];
-            fz[n] -= szx * bg[0][n] + syz * bg[1][n] + szz * bg[2][n];
-        }
+        add_point_stress_forces((s[g][0] - qv) * w[g], (s[g][1] - qv) * w[g], (s[g][2] - qv) * w[g], s[g][3] * w[g],
+                                s[g][4] * w[g], s[g][5] * w[g], b[g], fx, fy, fz);
     }
 }
 

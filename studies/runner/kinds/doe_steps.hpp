@@ -76,6 +76,9 @@ struct ResponseTerms {
 /// surface, else the lowest valid one (nullptr: none was valid).
 const FittedSurface* best_confirmed(const std::vector<FittedSurface>& fits, const std::string& response);
 
+/// The options of a sweep into `directory` (its responses, threads, retries, a progress bar on stderr).
+doe::SweepOptions sweep_options(const std::filesystem::path& directory, std::vector<std::string> responses, int threads,
+                                bool retry_failed);
 /// The options of every sweep of the study (threads, retries, its directory, a progress bar).
 doe::SweepOptions sweep_options(const DoeInputs& in, const ResultDir& results);
 /// The study's factors.

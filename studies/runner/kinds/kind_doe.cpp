@@ -19,14 +19,19 @@
 
 namespace crushpad::studies {
 
-doe::SweepOptions sweep_options(const DoeInputs& in, const ResultDir& results) {
+doe::SweepOptions sweep_options(const std::filesystem::path& directory, std::vector<std::string> responses, int threads,
+                                bool retry_failed) {
     doe::SweepOptions opt;
-    opt.directory = results.directory();
-    opt.responses = in.responses;
-    opt.threads = in.threads;
-    opt.retry_failed = in.retry_failed;
+    opt.directory = directory;
+    opt.responses = std::move(responses);
+    opt.threads = threads;
+    opt.retry_failed = retry_failed;
     opt.progress = doe::progress_printer(stderr);
     return opt;
+}
+
+doe::SweepOptions sweep_options(const DoeInputs& in, const ResultDir& results) {
+    return sweep_options(results.directory(), in.responses, in.threads, in.retry_failed);
 }
 
 std::vector<doe::Factor> factors_of(const DoeInputs& in) {

@@ -13,6 +13,7 @@
 #include "doe/progress.hpp"
 #include "doe/runner.hpp"
 #include "studies/runner/kinds/doe_inputs.hpp"
+#include "studies/runner/kinds/doe_steps.hpp"
 #include "studies/runner/kinds/kinds.hpp"
 #include "studies/runner/kinds/mesh_convergence_inputs.hpp"
 #include "studies/runner/kinds/mesh_convergence_series.hpp"
@@ -120,12 +121,7 @@ StudyOutcome run_mesh_convergence(const StudyFile& study, ResultDir& results, co
     const ConvergenceInputs in = mesh_convergence_inputs(study, model);
     check_model_fingerprints(results.directory() / "model.fingerprint", {{in.model_file.string(), model.fingerprint}});
     progress(0.0, "running the refinement series");
-    doe::SweepOptions opt;
-    opt.directory = results.directory();
-    opt.responses = in.responses;
-    opt.threads = in.threads;
-    opt.retry_failed = in.retry_failed;
-    opt.progress = doe::progress_printer(stderr);
+    const doe::SweepOptions opt = sweep_options(results.directory(), in.responses, in.threads, in.retry_failed);
     const doe::Model run = [&](const doe::Case& c) {
         const auto& names = in.variants;
         const auto it = std::find_if(names.begin(), names.end(), [&](const auto& v) { return v.name == c.choice("variant"); });

@@ -372,24 +372,20 @@ std::vector<std::string> material_choices() {
     return names;
 }
 
-const core::ParameterTable<Material>& material_parameters() {
-    static const core::ParameterTable<Material> table = make_material_parameters();
+namespace {
+// Each table is built once, on first use (thread-safe static initialisation).
+template <class Input, core::ParameterTable<Input> (*make)()>
+const core::ParameterTable<Input>& built_once() {
+    static const core::ParameterTable<Input> table = make();
     return table;
 }
+}  // namespace
 
-const core::ParameterTable<SolverControls>& solver_parameters() {
-    static const core::ParameterTable<SolverControls> table = make_solver_parameters();
-    return table;
-}
-
-const core::ParameterTable<ContactControls>& contact_parameters() {
-    static const core::ParameterTable<ContactControls> table = make_contact_parameters();
-    return table;
-}
-
+const core::ParameterTable<Material>& material_parameters() { return built_once<Material, make_material_parameters>(); }
+const core::ParameterTable<SolverControls>& solver_parameters() { return built_once<SolverControls, make_solver_parameters>(); }
+const core::ParameterTable<ContactControls>& contact_parameters() { return built_once<ContactControls, make_contact_parameters>(); }
 const core::ParameterTable<HeadImpactSpec>& head_impact_parameters() {
-    static const core::ParameterTable<HeadImpactSpec> table = make_head_impact_parameters();
-    return table;
+    return built_once<HeadImpactSpec, make_head_impact_parameters>();
 }
 
 namespace {

@@ -116,17 +116,24 @@ inline void velocity_gradient(const double vx[8], const double vy[8], const doub
     }
 }
 
+/// The weighted sums sum_I w_I x_I, sum_I w_I y_I, sum_I w_I z_I of three corner arrays.
+inline void weighted_sums(const double w[8], const double x[8], const double y[8], const double z[8], double& sx,
+                          double& sy, double& sz) {
+    sx = sy = sz = 0.0;
+    for (int n = 0; n < 8; ++n) {
+        sx += w[n] * x[n];
+        sy += w[n] * y[n];
+        sz += w[n] * z[n];
+    }
+}
+
 /// Flanagan-Belytschko hourglass shape vectors gamma[a][I] = (h_aI - (h_a . x_i) b_iI) / 8.
 /// They are orthogonal to every linear field, so hourglass forces never resist a uniform strain.
 inline void hourglass_shape_vectors(const double x[8], const double y[8], const double z[8],
                                     const double b[3][8], double gamma[4][8]) {
     for (int a = 0; a < 4; ++a) {
-        double hx = 0.0, hy = 0.0, hz = 0.0;
-        for (int n = 0; n < 8; ++n) {
-            hx += h[a][n] * x[n];
-            hy += h[a][n] * y[n];
-            hz += h[a][n] * z[n];
-        }
+        double hx, hy, hz;
+        weighted_sums(h[a], x, y, z, hx, hy, hz);
         for (int n = 0; n < 8; ++n)
             gamma[a][n] = 0.125 * (h[a][n] - hx * b[0][n] - hy * b[1][n] - hz * b[2][n]);
     }
@@ -136,12 +143,8 @@ inline void hourglass_shape_vectors(const double x[8], const double y[8], const 
 inline void hourglass_rates(const double gamma[4][8], const double vx[8], const double vy[8],
                             const double vz[8], double qdot[4][3]) {
     for (int a = 0; a < 4; ++a) {
-        double sx = 0.0, sy = 0.0, sz = 0.0;
-        for (int n = 0; n < 8; ++n) {
-            sx += gamma[a][n] * vx[n];
-            sy += gamma[a][n] * vy[n];
-            sz += gamma[a][n] * vz[n];
-        }
+        double sx, sy, sz;
+        weighted_sums(gamma[a], vx, vy, vz, sx, sy, sz);
         qdot[a][0] = sx;
         qdot[a][1] = sy;
         qdot[a][2] = sz;

@@ -11,7 +11,11 @@ add_custom_target(crushpad_version_source
           -DBUILD_TYPE=${CMAKE_BUILD_TYPE} -P ${PROJECT_SOURCE_DIR}/cmake/write_version.cmake
   BYPRODUCTS ${CRUSHPAD_VERSION_SOURCE}
   COMMENT "crushpad version from git describe")
-add_library(crushpad_studies ${STUDIES_SOURCES} ${CRUSHPAD_VERSION_SOURCE})
+# shipped_studies.cpp: the text of every studies/*.toml, for `crushpad new`.
+include(${PROJECT_SOURCE_DIR}/cmake/embed_studies.cmake)
+set(CRUSHPAD_SHIPPED_STUDIES_SOURCE ${CMAKE_BINARY_DIR}/generated/shipped_studies.cpp)
+crushpad_embed_studies(${CMAKE_CURRENT_SOURCE_DIR} ${CRUSHPAD_SHIPPED_STUDIES_SOURCE})
+add_library(crushpad_studies ${STUDIES_SOURCES} ${CRUSHPAD_VERSION_SOURCE} ${CRUSHPAD_SHIPPED_STUDIES_SOURCE})
 add_dependencies(crushpad_studies crushpad_version_source)
 add_library(crushpad::studies ALIAS crushpad_studies)
 target_include_directories(crushpad_studies PUBLIC ${PROJECT_SOURCE_DIR})

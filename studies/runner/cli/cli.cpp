@@ -40,7 +40,7 @@ int run_cli(int argc, const char* const* argv, std::ostream& out, std::ostream& 
         app.footer("Run 'crushpad COMMAND --help' for the options of a command.");
         std::vector<cli::Command> commands;
         for (auto add : {cli::add_hic, cli::add_crush, cli::add_pendulum, cli::add_filter, cli::add_run,
-                         cli::add_schema})
+                         cli::add_schema, cli::add_new})
             commands.push_back(add(app, ctx));
         try {
             app.parse(argc, argv);

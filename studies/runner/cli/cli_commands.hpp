@@ -47,6 +47,7 @@ Command add_pendulum(CLI::App& app, const Context& ctx);
 Command add_filter(CLI::App& app, const Context& ctx);
 Command add_run(CLI::App& app, const Context& ctx);
 Command add_schema(CLI::App& app, const Context& ctx);
+Command add_new(CLI::App& app, const Context& ctx);
 
 /// A quantity option's value in SI; Error naming the option, the text and the accepted units.
 double option_quantity(const std::string& option, const std::string& text, core::Dimension dimension);

@@ -13,57 +13,54 @@
 
 namespace crushpad::occupant {
 
-SledModel::SledModel(SledSetup base, std::string label) : base_(std::move(base)), label_(std::move(label)) {
-    const SledSpec spec = sled_spec(base_);
-    named_ = parameter_set(spec);
+SledModel::SledModel(SledSetup base, std::string label)
+    : TableModel("sled", sled_parameters(), std::move(base), std::move(label)) {
+    named_ = parameter_set(sled_spec(this->base()));
     for (const core::NamedParameter& p : named_.entries())
-        if (sled_parameters().list().find(p.info.path))
+        if (table().list().find(p.info.path))
             throw Error("internal: the model parameter '" + p.info.path + "' has the name of a sled setup key");
 }
 
 std::vector<std::pair<std::string, core::ParameterInfo>> SledModel::parameters() const {
-    const auto& table = sled_parameters();
-    std::vector<std::pair<std::string, core::ParameterInfo>> out;
-    for (const std::string& key : table.numeric_keys(base_)) out.emplace_back(key, table.info(key));
+    std::vector<std::pair<std::string, core::ParameterInfo>> out = TableModel::parameters();
     for (const core::NamedParameter& p : named_.entries()) out.emplace_back(p.info.path, p.info);
     return out;
 }
 
 core::ParameterInfo SledModel::parameter(const std::string& key) const {
     if (named_.contains(key)) return named_.entries()[named_.index(key)].info;
-    if (sled_parameters().list().find(key)) return sled_parameters().info(key);
+    if (table().list().find(key)) return table().info(key);
     // Neither: the nearest of both lists in the message.
     std::vector<std::string> known;
-    for (const core::ParameterInfo& k : sled_parameters().list().keys()) known.push_back(k.path);
+    for (const core::ParameterInfo& k : table().list().keys()) known.push_back(k.path);
     for (const core::NamedParameter& p : named_.entries()) known.push_back(p.info.path);
     throw core::unknown_key(key, known);
 }
 
 double SledModel::base_value(const std::string& key) const {
     if (named_.contains(key)) return named_.get(key);
-    return sled_parameters().number(base_, key);
+    return TableModel::base_value(key);
 }
 
-std::vector<core::ResponseInfo> SledModel::responses() const { return sled_responses(sled_spec(base_)); }
+std::vector<core::ResponseInfo> SledModel::responses() const { return sled_responses(sled_spec(base())); }
 
-SledSetup SledModel::setup_at(const core::ParameterPoint& point) const {
-    const auto& table = sled_parameters();
-    SledSetup s = base_;
+SledSetup SledModel::input_at(const core::ParameterPoint& point) const {
+    SledSetup s = base();
     for (const auto& [key, value] : point.numbers) {
-        if (table.list().find(key)) {
-            table.set(s, key, value);
+        if (table().list().find(key)) {
+            table().set(s, key, value);
         } else {
             parameter(key);  // unknown: ParameterError naming the nearest key
             s.parameters[key] = value;
         }
     }
-    for (const auto& [key, choice] : point.choices) table.set(s, key, choice);
+    for (const auto& [key, choice] : point.choices) table().set(s, key, choice);
     return s;
 }
 
-void SledModel::check(const core::ParameterPoint& point) const { sled_spec(setup_at(point)); }
+SledSpec SledModel::make_spec(SledSetup setup) const { return sled_spec(setup); }
 
-SledResult SledModel::run(const core::ParameterPoint& point) const { return run_sled_test(sled_spec(setup_at(point))); }
+SledResult SledModel::run(const core::ParameterPoint& point) const { return run_sled_test(spec_at(point)); }
 
 core::ModelOutput SledModel::evaluate(const core::ParameterPoint& point) const { return model_output(run(point)); }
 
@@ -75,7 +72,7 @@ std::vector<std::string> SledModel::differentiable_parameters() const {
 
 core::ModelOutput SledModel::evaluate_with_derivatives(const core::ParameterPoint& point,
                                                        const std::vector<std::string>& wrt) const {
-    return sled_with_derivatives(sled_spec(setup_at(point)), wrt);
+    return sled_with_derivatives(spec_at(point), wrt);
 }
 
 core::ModelOutput model_output(const SledResult& result) {

@@ -13,38 +13,37 @@
 #include <string>
 #include <vector>
 
-#include "core/model.hpp"
+#include "core/table_model.hpp"
 #include "occupant/sled.hpp"
 #include "occupant/sled_setup.hpp"
 
 namespace crushpad::occupant {
 
-class SledModel : public core::Model {
+class SledModel : public core::TableModel<SledSetup, SledSpec> {
 public:
     /// `base` must make a valid spec (core::ParameterError otherwise); `label` names it in messages.
     SledModel(SledSetup base, std::string label);
 
-    std::string kind() const override { return "sled"; }
-    std::string label() const override { return label_; }
+    // The table's keys and, after them, the named model parameters of the base.
     std::vector<std::pair<std::string, core::ParameterInfo>> parameters() const override;
     core::ParameterInfo parameter(const std::string& key) const override;
     double base_value(const std::string& key) const override;
+    /// The base setup with the point's values set (each checked where it is set): a named model
+    /// parameter goes into the setup's parameters.
+    SledSetup input_at(const core::ParameterPoint& point) const override;
+
     std::vector<core::ResponseInfo> responses() const override;
-    void check(const core::ParameterPoint& point) const override;
     core::ModelOutput evaluate(const core::ParameterPoint& point) const override;
     std::vector<std::string> differentiable_parameters() const override;
     core::ModelOutput evaluate_with_derivatives(const core::ParameterPoint& point,
                                                 const std::vector<std::string>& wrt) const override;
 
-    const SledSetup& base() const { return base_; }
-    /// The base setup with the point's values set (each checked where it is set).
-    SledSetup setup_at(const core::ParameterPoint& point) const;
     /// The full result at a point.
     SledResult run(const core::ParameterPoint& point) const;
 
 private:
-    SledSetup base_;
-    std::string label_;
+    /// sled_spec(setup): the spec checks the whole setup.
+    SledSpec make_spec(SledSetup setup) const override;
     ParameterSet named_;  ///< the named model parameters of the base (values with its overrides)
 };
 

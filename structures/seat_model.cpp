@@ -109,20 +109,10 @@ const core::ParameterTable<SeatPanCase>& seat_pan_parameters() {
     return table;
 }
 
-SeatStructureModel::SeatStructureModel(SeatPanCase base, std::string label) : base_(std::move(base)), label_(std::move(label)) {
-    validate_case(base_);
+SeatStructureModel::SeatStructureModel(SeatPanCase base, std::string label)
+    : TableModel("seat_structure", seat_pan_parameters(), std::move(base), std::move(label)) {
+    validate_case(this->base());
 }
-
-std::vector<std::pair<std::string, core::ParameterInfo>> SeatStructureModel::parameters() const {
-    std::vector<std::pair<std::string, core::ParameterInfo>> out;
-    const auto& t = seat_pan_parameters();
-    for (const std::string& key : t.numeric_keys(base_)) out.emplace_back(key, t.info(key));
-    return out;
-}
-
-core::ParameterInfo SeatStructureModel::parameter(const std::string& key) const { return seat_pan_parameters().info(key); }
-
-double SeatStructureModel::base_value(const std::string& key) const { return seat_pan_parameters().number(base_, key); }
 
 std::vector<core::ResponseInfo> SeatStructureModel::responses() const {
     return {{"pan_collapse_load", "N", "largest load the frame carries on its pan middle over the push", false},
@@ -132,11 +122,7 @@ std::vector<core::ResponseInfo> SeatStructureModel::responses() const {
             {"pan_stiffness", "N/m", "initial (secant, first increment) stiffness of the frame at the pan middle", false}};
 }
 
-SeatPanCase SeatStructureModel::case_at(const core::ParameterPoint& point) const {
-    const auto& t = seat_pan_parameters();
-    SeatPanCase c = base_;
-    for (const auto& [key, value] : point.numbers) t.set(c, key, value);
-    for (const auto& [key, choice] : point.choices) t.set(c, key, choice);
+SeatPanCase SeatStructureModel::make_spec(SeatPanCase c) const {
     try {
         validate_case(c);
     } catch (const core::ParameterError&) {
@@ -147,10 +133,8 @@ SeatPanCase SeatStructureModel::case_at(const core::ParameterPoint& point) const
     return c;
 }
 
-void SeatStructureModel::check(const core::ParameterPoint& point) const { case_at(point); }
-
 core::ModelOutput SeatStructureModel::evaluate(const core::ParameterPoint& point) const {
-    const SeatPanPush p = seat_pan_push(case_at(point));
+    const SeatPanPush p = seat_pan_push(spec_at(point));
     core::ModelOutput out;
     out.scalars = {{"pan_collapse_load", p.collapse_load},
                    {"pan_collapse_load_lbf", p.collapse_load / core::lbf_in_newton},

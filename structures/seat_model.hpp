@@ -13,8 +13,8 @@
 #include <utility>
 #include <vector>
 
-#include "core/model.hpp"
 #include "core/parameter_table.hpp"
+#include "core/table_model.hpp"
 #include "structures/seat_structure.hpp"
 
 namespace crushpad::structures {
@@ -47,28 +47,19 @@ SeatPanPush seat_pan_push(const SeatPanCase& c);
 /// material.yield_stress, material.tangent_modulus, hinges.stiffness_factor, hinges.hardening_ratio.
 const core::ParameterTable<SeatPanCase>& seat_pan_parameters();
 
-class SeatStructureModel : public core::Model {
+class SeatStructureModel : public core::TableModel<SeatPanCase> {
 public:
     /// `base` must pass validate(); `label` names it in messages.
     SeatStructureModel(SeatPanCase base, std::string label);
 
-    std::string kind() const override { return "seat_structure"; }
-    std::string label() const override { return label_; }
-    std::vector<std::pair<std::string, core::ParameterInfo>> parameters() const override;
-    core::ParameterInfo parameter(const std::string& key) const override;
-    double base_value(const std::string& key) const override;
     /// pan_collapse_load (N), pan_collapse_load_lbf, pan_collapse_displacement (m), pan_mean_load (N),
     /// pan_stiffness (N/m).
     std::vector<core::ResponseInfo> responses() const override;
-    void check(const core::ParameterPoint& point) const override;
     core::ModelOutput evaluate(const core::ParameterPoint& point) const override;
 
-    const SeatPanCase& base() const { return base_; }
-    SeatPanCase case_at(const core::ParameterPoint& point) const;
-
 private:
-    SeatPanCase base_;
-    std::string label_;
+    /// The case, validated; its Error as a ParameterError of the key "seat".
+    SeatPanCase make_spec(SeatPanCase c) const override;
 };
 
 }  // namespace crushpad::structures

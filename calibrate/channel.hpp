@@ -1,6 +1,6 @@
 #pragma once
-// What a fitted parameter is, and what a compared channel is: its label, the model history and the test channel it is set against,
-// and how the two are treated. Shared by the prepared problem (residuals.hpp) and the report
+// What a fitted parameter is, what a compared channel is (its label, the model history and the test
+// channel it is set against, and how the two are treated), and what a scalar target is. Shared by the prepared problem (residuals.hpp) and the report
 // (report.hpp), so a report carries the descriptions the fit used, not a copy made field by field.
 #include <string>
 
@@ -22,6 +22,21 @@ struct ChannelDescription {
     double cfc = 0.0;                 ///< class applied (0 none)
     bool filter_test = false, filter_model = false;
     double scale = 1.0, weight = 1.0;
+};
+
+/// What of the model a scalar target is.
+enum class TargetKind {
+    Response,  ///< a scalar response of the model ("hic", "lumbar_lb", "head_excursion_in")
+    Peak,      ///< the peak of a model history within the experiment's window
+    Hic,       ///< HIC of a model history (an acceleration), with a window cap
+};
+
+/// A scalar target's identity: shared by the prepared problem and the report.
+struct TargetDescription {
+    std::string name;                        ///< label (the response's when the experiment gives none)
+    TargetKind kind = TargetKind::Response;
+    std::string response;                    ///< response or history name
+    std::string unit;                        ///< unit of the target's value
 };
 
 }  // namespace crushpad::calibrate

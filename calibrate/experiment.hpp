@@ -28,6 +28,7 @@
 #include <string_view>
 #include <vector>
 
+#include "calibrate/channel.hpp"
 #include "core/model.hpp"
 #include "core/time_series.hpp"
 
@@ -56,12 +57,6 @@ struct ChannelSpec {
     double weight = 1.0;  ///< > 0; multiplies the channel's share of the cost
     /// Comparison window (s, test time); nullopt = the experiment's.
     std::optional<double> t_begin, t_end;
-};
-
-enum class TargetKind {
-    Response,  ///< a scalar response of the model ("hic", "lumbar_lb", "head_excursion_in")
-    Peak,      ///< the peak of a model history within the experiment's window
-    Hic,       ///< HIC of a model history (an acceleration), with a window cap
 };
 
 enum class PeakSense { Max, Min, Abs };

@@ -51,11 +51,8 @@ ExperimentReport compare_experiment(const CalibrationProblem& problem, std::size
     for (std::size_t i = 0; i < p.targets.size(); ++i) {
         const PreparedTarget& g = p.targets[i];
         TargetReport t;
+        static_cast<TargetDescription&>(t) = g;
         t.experiment = p.name;
-        t.name = g.name;
-        t.response = g.response;
-        t.unit = g.unit;
-        t.kind = g.kind;
         t.target = g.value;
         t.start = a.target_model[i];
         t.calibrated = b.target_model[i];

@@ -36,9 +36,9 @@ struct ChannelReport : ChannelDescription {  ///< unit: of the curves (the model
     std::string metrics_problem;  ///< "" unless the metrics could not be computed (why)
 };
 
-struct TargetReport {
-    std::string experiment, name, response, unit;
-    TargetKind kind = TargetKind::Response;
+/// One scalar target against the model, at the start and at the calibrated parameters.
+struct TargetReport : TargetDescription {
+    std::string experiment;
     double target = 0.0, start = 0.0, calibrated = 0.0;  ///< in unit
     double start_error = 0.0, calibrated_error = 0.0;    ///< (model - target) / |target|
 };

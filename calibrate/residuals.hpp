@@ -63,11 +63,7 @@ struct PreparedChannel : ChannelDescription {
     std::size_t first_row = 0;        ///< its first residual within the experiment
 };
 
-struct PreparedTarget {
-    std::string name;
-    TargetKind kind = TargetKind::Response;
-    std::string response;             ///< response or history name
-    std::string unit;                 ///< unit of value
+struct PreparedTarget : TargetDescription {
     double value = 0.0;               ///< in unit
     double factor = 1.0;              ///< model unit -> unit
     PeakSense sense = PeakSense::Max;

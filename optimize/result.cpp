@@ -41,16 +41,13 @@ DesignReport report_design(const Problem& problem, const Evaluation& e) {
         const Constraint& k = problem.constraint(i);
         const ConstraintValue& cv = e.constraints[i];
         ConstraintReport r;
+        static_cast<ConstraintValue&>(r) = cv;
         r.label = k.label;
         r.response = k.response;
         for (const core::ResponseInfo& info : problem.model_of(problem.case_indices(k.load_cases).front()).responses())
             if (info.name == k.response) r.unit = info.unit;
         r.relation = k.relation;
         r.limit = k.limit;
-        r.value = cv.value;
-        r.load_case = cv.load_case;
-        r.margin = cv.margin;
-        r.pass = cv.pass;
         const std::vector<std::size_t> idx = problem.case_indices(k.load_cases);
         for (std::size_t j = 0; j < idx.size(); ++j) r.per_case.emplace_back(cases[idx[j]].name, cv.values[j]);
         d.constraints.push_back(r);

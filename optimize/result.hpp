@@ -30,14 +30,12 @@ struct VariableValue {
     bool at_bound = false;   ///< continuous: within 1e-6 of the range (in unit coordinates) of a bound
 };
 
-struct ConstraintReport {
+/// A constraint's value at a design (what the evaluation gave: worst value, where it governs, its
+/// margin and pass) with what the constraint is.
+struct ConstraintReport : ConstraintValue {
     std::string label, response, unit;
     Relation relation = Relation::AtMost;
     double limit = 0.0;
-    double value = 0.0;         ///< worst over its load cases
-    std::string load_case;      ///< where it governs
-    double margin = 0.0;        ///< normalised slack: 1 - value/limit for a <= limit > 0; negative when failing
-    bool pass = false;
     std::vector<std::pair<std::string, double>> per_case;  ///< load case name, value
 };
 

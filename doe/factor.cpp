@@ -16,14 +16,8 @@ namespace {
 // Every factor is made here, then validated.
 Factor made(std::string name, std::string unit, FactorKind kind, double lo, double hi, Scale scale = Scale::Linear,
             std::vector<std::string> choices = {}) {
-    Factor f;
-    f.name = std::move(name);
-    f.unit = std::move(unit);
-    f.kind = kind;
-    f.lo = lo;
-    f.hi = hi;
-    f.scale = scale;
-    f.choices = std::move(choices);
+    Factor f{.name = std::move(name), .unit = std::move(unit), .kind = kind, .lo = lo, .hi = hi, .scale = scale,
+             .choices = std::move(choices)};
     f.validate();
     return f;
 }

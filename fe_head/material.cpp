@@ -114,43 +114,36 @@ void validate(const Material& m, const std::string& prefix) {
     }
 }
 
+namespace {
+
+// The presets, one a row: the seed's foam, padding and head, and a steel for rigid parts.
+const std::vector<Material>& material_presets() {
+    static const std::vector<Material> presets = {
+        {.name = "seed_rigid_foam", .kind = MaterialKind::J2Plastic, .density = 30.0, .youngs_modulus = 0.5e6,
+         .poissons_ratio = 0.49, .yield_stress = 11.0e3, .tangent_modulus = 0.0},
+        {.name = "seed_ideal_padding", .kind = MaterialKind::IdealPadding, .density = 30.0, .crush_stress = 0.2e6,
+         .elastic_strain = 0.002, .lockup_strain = 0.8},
+        {.name = "seed_head", .kind = MaterialKind::Elastic, .density = 1150.0, .youngs_modulus = 6.5e9, .poissons_ratio = 0.22},
+        {.name = "steel", .kind = MaterialKind::Elastic, .density = 7850.0, .youngs_modulus = 210e9, .poissons_ratio = 0.3},
+    };
+    return presets;
+}
+
+}  // namespace
+
 Material material_preset(std::string_view name) {
-    Material m;
-    m.name = std::string(name);
-    if (name == "seed_rigid_foam") {
-        m.kind = MaterialKind::J2Plastic;
-        m.density = 30.0;
-        m.youngs_modulus = 0.5e6;
-        m.poissons_ratio = 0.49;
-        m.yield_stress = 11.0e3;
-        m.tangent_modulus = 0.0;
-    } else if (name == "seed_ideal_padding") {
-        m.kind = MaterialKind::IdealPadding;
-        m.density = 30.0;
-        m.crush_stress = 0.2e6;
-        m.elastic_strain = 0.002;
-        m.lockup_strain = 0.8;
-    } else if (name == "seed_head") {
-        m.kind = MaterialKind::Elastic;
-        m.density = 1150.0;
-        m.youngs_modulus = 6.5e9;
-        m.poissons_ratio = 0.22;
-    } else if (name == "steel") {
-        m.kind = MaterialKind::Elastic;
-        m.density = 7850.0;
-        m.youngs_modulus = 210e9;
-        m.poissons_ratio = 0.3;
-    } else {
-        std::string names;
-        for (const auto& n : material_preset_names()) names += (names.empty() ? "" : ", ") + n;
-        throw Error("material preset \"" + std::string(name) + "\" is not known: use one of " +
-                    names + ", or give the material's kind and parameters");
-    }
-    return m;
+    for (const Material& m : material_presets())
+        if (m.name == name) return m;
+    std::string names;
+    for (const auto& n : material_preset_names()) names += (names.empty() ? "" : ", ") + n;
+    throw Error("material preset \"" + std::string(name) + "\" is not known: use one of " + names +
+                ", or give the material's kind and parameters");
 }
 
 std::vector<std::string> material_preset_names() {
-    return {"seed_rigid_foam", "seed_ideal_padding", "seed_head", "steel"};
+    std::vector<std::string> names;
+    for (const Material& m : material_presets()) names.push_back(m.name);
+    return names;
 }
 
 }  // namespace crushpad::fe

@@ -51,8 +51,8 @@ struct Material {
 
     // CrushableFoam: yield stress Y(eps_v) by linear interpolation (constant extrapolation below
     // the first point, linear beyond the last), eps_v = 1 - V/V0.
-    std::vector<double> foam_volumetric_strain;  ///< increasing, first 0, < 1 [foam_strain]
-    std::vector<double> foam_yield_stress;       ///< Pa, > 0, same length >= 2, non-decreasing [foam_stress]
+    std::vector<double> foam_volumetric_strain = {};  ///< increasing, first 0, < 1 [foam_strain]
+    std::vector<double> foam_yield_stress = {};       ///< Pa, > 0, same length >= 2, non-decreasing [foam_stress]
     double tension_cutoff = 0.0;                 ///< largest principal tension, Pa, >= 0 [tension_cutoff]
 
     // IdealPadding

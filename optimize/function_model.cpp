@@ -21,22 +21,11 @@ const std::string& FunctionModel::Inputs::choice(const std::string& key) const {
 }
 
 FunctionModel::Parameter FunctionModel::number(std::string key, double lower, double upper, double base, bool log, std::string doc) {
-    Parameter p;
-    p.key = std::move(key);
-    p.lower = lower;
-    p.upper = upper;
-    p.base = base;
-    p.log = log;
-    p.doc = std::move(doc);
-    return p;
+    return {.key = std::move(key), .lower = lower, .upper = upper, .base = base, .log = log, .choices = {}, .doc = std::move(doc)};
 }
 
 FunctionModel::Parameter FunctionModel::choice(std::string key, std::vector<std::string> choices, std::string doc) {
-    Parameter p;
-    p.key = std::move(key);
-    p.choices = std::move(choices);
-    p.doc = std::move(doc);
-    return p;
+    return {.key = std::move(key), .choices = std::move(choices), .doc = std::move(doc)};
 }
 
 FunctionModel::FunctionModel(std::string label, std::vector<Parameter> parameters, std::vector<core::ResponseInfo> responses,

@@ -3,6 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <string>
+#include <utility>
 
 #include "core/chart_series.hpp"
 #include "core/enum_names.hpp"
@@ -30,6 +33,18 @@ void room_for_legend(core::LineChart& c) {
     c.y_range = std::make_pair(lo - 0.04 * span, hi + span * share / (1.0 - share));
 }
 
+// Adds the chart under its name, with room for its legend and, when given, a right axis in US
+// units.
+void add_chart(std::vector<NamedChart>& charts, std::string name, core::LineChart c,
+               std::optional<core::SecondaryAxis> y2 = std::nullopt) {
+    room_for_legend(c);
+    c.y2 = std::move(y2);
+    charts.emplace_back(std::move(name), std::move(c));
+}
+
+// The right axis in inches of a chart in mm.
+core::SecondaryAxis inch_axis(std::string label) { return {1.0 / (1000.0 * core::inch_in_metre), std::move(label)}; }
+
 }  // namespace
 
 std::vector<NamedChart> seat_charts(const SeatStructureResult& r) {
@@ -38,15 +53,12 @@ std::vector<NamedChart> seat_charts(const SeatStructureResult& r) {
     core::LineChart acc = core::line_chart("Seat-pan acceleration along x, filtered (seed Figure 7.17)", "time (ms)",
                                            "pan acceleration x (g)");
     for (const auto& run : r.runs) acc.series.push_back(core::series_of(label(run.formulation), run.pan_ax_filtered, ms, g));
-    room_for_legend(acc);
-    charts.emplace_back("seat_pan_acceleration", acc);
+    add_chart(charts, "seat_pan_acceleration", acc);
 
     core::LineChart load =
         core::line_chart("Loaded node (middle of the front leg)", "time (ms)", "displacement x (mm)");
     for (const auto& run : r.runs) load.series.push_back(core::series_of(label(run.formulation), run.load_node_ux, ms, mm));
-    room_for_legend(load);
-    load.y2 = core::SecondaryAxis{1.0 / (mm * core::inch_in_metre), "displacement x (in)"};
-    charts.emplace_back("seat_load_node", load);
+    add_chart(charts, "seat_load_node", load, inch_axis("displacement x (in)"));
 
     core::LineChart rear =
         core::line_chart("Rear leg: seed nodes 3 (mid-leg) and 5 (top) (Figures 7.14-7.15)", "time (ms)", "displacement x (mm)");
@@ -54,9 +66,7 @@ std::vector<NamedChart> seat_charts(const SeatStructureResult& r) {
         rear.series.push_back(core::series_of(label(run.formulation) + ", node 5", run.rear_top_ux, ms, mm));
         rear.series.push_back(core::series_of(label(run.formulation) + ", node 3", run.rear_mid_ux, ms, mm, core::LineStyle::Dashed));
     }
-    room_for_legend(rear);
-    rear.y2 = core::SecondaryAxis{1.0 / (mm * core::inch_in_metre), "displacement x (in)"};
-    charts.emplace_back("seat_rear_nodes", rear);
+    add_chart(charts, "seat_rear_nodes", rear, inch_axis("displacement x (in)"));
 
     core::LineChart push =
         core::line_chart("Static push of the loaded node (Figures 7.12-7.13)", "displacement along the load (mm)", "load (kN)");
@@ -69,9 +79,7 @@ std::vector<NamedChart> seat_charts(const SeatStructureResult& r) {
         }
         push.series.push_back(s);
     }
-    room_for_legend(push);
-    push.y2 = core::SecondaryAxis{1000.0 / core::lbf_in_newton, "load (lbf)"};
-    charts.emplace_back("seat_push", push);
+    add_chart(charts, "seat_push", push, core::SecondaryAxis{1000.0 / core::lbf_in_newton, "load (lbf)"});
 
     core::LineChart t71 =
         core::line_chart("Table 7.1: linear static displacement", "seed node number", "displacement (mm)");
@@ -96,10 +104,8 @@ std::vector<NamedChart> seat_charts(const SeatStructureResult& r) {
         }
         t71.series.push_back(s);
     }
-    room_for_legend(t71);
-    t71.y2 = core::SecondaryAxis{1.0 / (mm * core::inch_in_metre), "displacement (in)"};
     t71.x_range = std::make_pair(2.0, 21.0);  // the first and last nodes off the frame
-    charts.emplace_back("seat_table71", t71);
+    add_chart(charts, "seat_table71", t71, inch_axis("displacement (in)"));
 
     for (const auto& run : r.runs) {
         if (run.formulation != Formulation::PlasticHinge) continue;
@@ -116,8 +122,7 @@ std::vector<NamedChart> seat_charts(const SeatStructureResult& r) {
             }
             h.series.push_back(s);
         }
-        room_for_legend(h);
-        charts.emplace_back("seat_hinges", h);
+        add_chart(charts, "seat_hinges", h);
     }
     return charts;
 }
@@ -135,29 +140,23 @@ std::vector<NamedChart> rig_charts(const PendulumRigResult& r, const std::string
         s.y.push_back(r.envelope_stress[i] / 1e6);
     }
     env.series = {s, core::level_line("yield stress", s.x.front(), s.x.back(), r.yield_stress / 1e6)};
-    room_for_legend(env);
-    env.y2 = core::SecondaryAxis{1e6 / (1e3 * core::lbf_in_newton / (in * in)), "stress (ksi)"};
-    charts.emplace_back("rig_stress_along_beam", env);
+    add_chart(charts, "rig_stress_along_beam", env, core::SecondaryAxis{1e6 / (1e3 * core::lbf_in_newton / (in * in)), "stress (ksi)"});
 
     core::LineChart st =
         core::line_chart(title + ": shock stroke", "time (s)", "stroke (in)");
     st.series.push_back(core::series_of("beam model", r.stroke, 1.0, 1.0 / in));
     st.series.push_back(core::level_line("stroke limit", r.stroke.t.front(), r.stroke.t.back(), r.stroke_limit / in));
-    room_for_legend(st);
-    charts.emplace_back("rig_stroke", st);
+    add_chart(charts, "rig_stroke", st);
 
     core::LineChart rot =
         core::line_chart(title + ": rotation of the pendulum", "time (s)", "rotation (rad)");
     rot.series.push_back(core::series_of("beam model, chord from the hinge to the end", r.rotation, 1.0));
-    room_for_legend(rot);
-    charts.emplace_back("rig_rotation", rot);
+    add_chart(charts, "rig_rotation", rot);
 
     core::LineChart force =
         core::line_chart(title + ": shock force", "time (s)", "force (N)");
     force.series.push_back(core::series_of("all shocks", r.damper_force, 1.0));
-    room_for_legend(force);
-    force.y2 = core::SecondaryAxis{1.0 / core::lbf_in_newton, "force (lbf)"};
-    charts.emplace_back("rig_damper_force", force);
+    add_chart(charts, "rig_damper_force", force, core::SecondaryAxis{1.0 / core::lbf_in_newton, "force (lbf)"});
     return charts;
 }
 

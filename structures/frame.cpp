@@ -24,14 +24,8 @@ int Frame::add_node(double x, double y, std::string name) {
 
 int Frame::add_member(std::string name, int start, int end, const Section& section,
                       const Material& material, int elements) {
-    Member m;
-    m.name = std::move(name);
-    m.start = start;
-    m.end = end;
-    m.section = section;
-    m.material = material;
-    m.elements = elements;
-    members.push_back(std::move(m));
+    members.push_back(
+        {.name = std::move(name), .start = start, .end = end, .section = section, .material = material, .elements = elements});
     return static_cast<int>(members.size()) - 1;
 }
 

@@ -86,6 +86,20 @@ Frame rig_frame(const PendulumRigInput& in, double omega0, int& damper_node, int
     return f;
 }
 
+// One classical RK4 step of a swing, theta' = w, w' = acc(theta, w): the angle and the angular
+// velocity after dt.
+struct SwingState {
+    double theta, w;
+};
+template <class Acceleration>
+SwingState rk4_step(const Acceleration& acc, double th, double w, double dt) {
+    const double k1t = w, k1w = acc(th, w);
+    const double k2t = w + 0.5 * dt * k1w, k2w = acc(th + 0.5 * dt * k1t, w + 0.5 * dt * k1w);
+    const double k3t = w + 0.5 * dt * k2w, k3w = acc(th + 0.5 * dt * k2t, w + 0.5 * dt * k2w);
+    const double k4t = w + dt * k3w, k4w = acc(th + dt * k3t, w + dt * k3w);
+    return {th + dt / 6.0 * (k1t + 2 * k2t + 2 * k3t + k4t), w + dt / 6.0 * (k1w + 2 * k2w + 2 * k3w + k4w)};
+}
+
 // Rigid-body analysis: I theta'' = -c(v) v d cos(theta) - S g sin(theta), v = d cos(theta) theta'.
 struct RigidSwing {
     double max_rotation = 0.0;
@@ -103,12 +117,7 @@ RigidSwing rigid_swing(double inertia, double static_moment, double g, const Dam
     // exponential approach) the speed is a billionth of the start or the time is up.
     const long steps = static_cast<long>(max_duration / dt) + 1;
     for (long k = 0; k < steps && w > 1e-9 * omega0; ++k) {
-        const double k1t = w, k1w = rate(th, w);
-        const double k2t = w + 0.5 * dt * k1w, k2w = rate(th + 0.5 * dt * k1t, w + 0.5 * dt * k1w);
-        const double k3t = w + 0.5 * dt * k2w, k3w = rate(th + 0.5 * dt * k2t, w + 0.5 * dt * k2w);
-        const double k4t = w + dt * k3w, k4w = rate(th + dt * k3t, w + dt * k3w);
-        const double th1 = th + dt / 6.0 * (k1t + 2 * k2t + 2 * k3t + k4t);
-        const double w1 = w + dt / 6.0 * (k1w + 2 * k2w + 2 * k3w + k4w);
+        const auto [th1, w1] = rk4_step(rate, th, w, dt);
         if (w1 <= 0.0) {  // stop within the step: interpolate the turning point
             th += (th1 - th) * w / (w - w1);
             w = 0.0;
@@ -339,12 +348,7 @@ double swing_velocity(double inertia, double static_moment, double g, double L, 
     double th = theta0, w = 0.0;
     const double dt = 1e-4;  // the swing takes ~1 s; RK4 at 1e-4 s is exact to ~1e-12 here
     for (int k = 0; k < 10000000; ++k) {
-        const double k1t = w, k1w = acc(th, w);
-        const double k2t = w + 0.5 * dt * k1w, k2w = acc(th + 0.5 * dt * k1t, w + 0.5 * dt * k1w);
-        const double k3t = w + 0.5 * dt * k2w, k3w = acc(th + 0.5 * dt * k2t, w + 0.5 * dt * k2w);
-        const double k4t = w + dt * k3w, k4w = acc(th + dt * k3t, w + dt * k3w);
-        const double th1 = th + dt / 6.0 * (k1t + 2 * k2t + 2 * k3t + k4t);
-        const double w1 = w + dt / 6.0 * (k1w + 2 * k2w + 2 * k3w + k4w);
+        const auto [th1, w1] = rk4_step(acc, th, w, dt);
         if (th1 <= 0.0) return std::abs(w + (w1 - w) * th / (th - th1)) * L;
         th = th1;
         w = w1;

@@ -317,13 +317,10 @@ std::string doe_report(const DoeRun& run) {
 }
 
 nlohmann::json doe_summary_body(const DoeRun& run) {
-    const StudyFile& study = *run.study;
     const DoeInputs& in = *run.inputs;
     const ResponseTerms terms{in.log_response};
-    const std::vector<FittedSurface>& fits = run.fits;
     const doe::SweepResult& sweep = run.sweep;
     const std::optional<MeshCheck>& mesh = run.mesh;
-    const int n = static_cast<int>(run.sweep.cases.size());
     const auto vec = [](const Eigen::VectorXd& x) { return std::vector<double>(x.data(), x.data() + x.size()); };
     nlohmann::json mesh_json;
     if (mesh) {
@@ -345,7 +342,7 @@ nlohmann::json doe_summary_body(const DoeRun& run) {
                      {"error", mesh->error}};
     }
     nlohmann::json surfaces = nlohmann::json::array();
-    for (const auto& f : fits) {
+    for (const auto& f : run.fits) {
         nlohmann::json s = {{"response", f.response},
                             {"surface", f.surrogate->name()},
                             {"log_response", in.log_response},
@@ -371,7 +368,7 @@ nlohmann::json doe_summary_body(const DoeRun& run) {
     }
     nlohmann::json best = nlohmann::json::object();
     for (const std::string& r : in.fit_responses) {
-        if (const FittedSurface* b = best_confirmed(fits, r))
+        if (const FittedSurface* b = best_confirmed(run.fits, r))
             best[r] = {{"confirmed", *b->confirmed}, {"at", vec(b->optimum.x)}, {"surface", b->surrogate->name()},
                        {"agrees", b->agrees}, {"predicted", b->predicted}, {"confirm_round", b->round}};
         else
@@ -383,9 +380,9 @@ nlohmann::json doe_summary_body(const DoeRun& run) {
         if (c.status == doe::CaseStatus::Ok && !c.responses.quality.valid)
             invalid.push_back({{"case", c.input.index + 1}, {"reasons", c.responses.quality.reasons}});
     const CaseCounts confirm_counts = count_cases(run.confirm_cases);
-    return {{"inputs", study.values.to_json()},
+    return {{"inputs", run.study->values.to_json()},
             {"best_confirmed", best},
-            {"cases", n},
+            {"cases", static_cast<int>(sweep.cases.size())},
             {"computed", sweep.computed},
             {"reused", sweep.reused},
             {"failed", sweep.failed},

@@ -6,14 +6,13 @@
 #include "core/criteria.hpp"
 #include "core/chart_series.hpp"
 #include "core/crush.hpp"
+#include "studies/runner/kinds/us_units.hpp"
 #include "studies/runner/results/summary.hpp"
 
 namespace crushpad::studies {
 namespace {
 
-constexpr double ft = core::foot_in_metre;
-constexpr double in = core::inch_in_metre;
-constexpr double lbf = core::lbf_in_newton;
+using namespace us_units;
 
 // Head velocity along the impact direction (positive toward the padding), as the seed plots it.
 core::TimeSeries velocity_along_impact(const fe::HeadImpactSpec& spec, const fe::HeadImpactResult& r) {

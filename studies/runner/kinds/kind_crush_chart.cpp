@@ -13,14 +13,14 @@
 #include "core/hic.hpp"
 #include "studies/runner/cli/hic_window.hpp"
 #include "studies/runner/kinds/kinds.hpp"
+#include "studies/runner/kinds/us_units.hpp"
 #include "studies/runner/schema/study_file.hpp"
 
 namespace crushpad::studies {
 namespace {
 
 using core::Dimension;
-constexpr double ft = core::foot_in_metre;
-constexpr double in = core::inch_in_metre;
+using namespace us_units;
 
 Schema crush_chart_schema() {
     Schema s;

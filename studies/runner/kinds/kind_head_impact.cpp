@@ -12,6 +12,7 @@
 #include "fe_head/head_impact_parameters.hpp"
 #include "studies/runner/kinds/head_impact_report.hpp"
 #include "studies/runner/kinds/kinds.hpp"
+#include "studies/runner/kinds/us_units.hpp"
 #include "studies/runner/schema/model_inputs.hpp"
 #include "studies/runner/schema/study_file.hpp"
 #include "studies/runner/results/summary.hpp"
@@ -20,7 +21,7 @@ namespace crushpad::studies {
 namespace {
 
 using core::Dimension;
-constexpr double in = core::inch_in_metre;
+using namespace us_units;
 
 StudyOutcome run_head_impact(const StudyFile& study, ResultDir& results, const Progress& progress) {
     const HeadImpactInputs inputs = head_impact_inputs(study.values);

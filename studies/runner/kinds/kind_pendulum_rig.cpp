@@ -10,6 +10,7 @@
 #include "core/units.hpp"
 #include "studies/runner/kinds/kinds.hpp"
 #include "studies/runner/kinds/limit_checks.hpp"
+#include "studies/runner/kinds/us_units.hpp"
 #include "studies/runner/results/summary.hpp"
 #include "studies/runner/schema/study_file.hpp"
 
@@ -20,7 +21,7 @@ namespace st = crushpad::structures;
 
 namespace {
 
-constexpr double in = core::inch_in_metre;
+using namespace us_units;
 
 st::Material preset(const std::string& name) {
     if (name == "steel_a36") return st::steel_a36();
@@ -248,8 +249,6 @@ RigStudyResult run_rig_study(const RigStudyInputs& inputs) {
 }
 
 namespace {
-
-constexpr double ft = core::foot_in_metre;
 
 nlohmann::json row_json(const st::Table41Row& row) {
     const st::PendulumRigResult& r = row.result;

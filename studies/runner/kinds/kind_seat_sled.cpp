@@ -19,6 +19,7 @@
 #include "studies/runner/kinds/kinds.hpp"
 #include "studies/runner/kinds/limit_checks.hpp"
 #include "studies/runner/kinds/model_study.hpp"
+#include "studies/runner/kinds/us_units.hpp"
 #include "studies/runner/results/summary.hpp"
 #include "studies/runner/schema/study_file.hpp"
 
@@ -26,8 +27,7 @@ namespace crushpad::studies {
 namespace {
 
 using core::Dimension;
-constexpr double in = core::inch_in_metre;
-constexpr double lbf = core::lbf_in_newton;
+using namespace us_units;
 
 Schema seat_sled_schema() {
     Schema s;

@@ -11,6 +11,7 @@
 #include "structures/seat_model.hpp"
 #include "studies/runner/kinds/kinds.hpp"
 #include "studies/runner/kinds/limit_checks.hpp"
+#include "studies/runner/kinds/us_units.hpp"
 #include "studies/runner/results/summary.hpp"
 #include "studies/runner/schema/study_file.hpp"
 
@@ -21,7 +22,7 @@ using structures::Formulation;
 
 namespace {
 
-constexpr double in = core::inch_in_metre;
+using namespace us_units;
 constexpr double g0 = core::standard_gravity;
 
 Formulation formulation_of(const std::string& name) {

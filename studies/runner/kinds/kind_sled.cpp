@@ -25,13 +25,14 @@
 #include "studies/runner/kinds/model_study.hpp"
 #include "studies/runner/kinds/sled_run.hpp"
 #include "studies/runner/kinds/sled_tests_report.hpp"
+#include "studies/runner/kinds/us_units.hpp"
 #include "studies/runner/schema/study_file.hpp"
 #include "studies/runner/results/summary.hpp"
 
 namespace crushpad::studies {
 namespace {
 
-constexpr double lbf = core::lbf_in_newton;
+using namespace us_units;
 
 
 

@@ -13,6 +13,7 @@
 #include "occupant/sled.hpp"
 #include "occupant/sled_setup.hpp"
 #include "studies/runner/kinds/kind_sled.hpp"
+#include "studies/runner/kinds/us_units.hpp"
 #include "studies/runner/schema/model_inputs.hpp"
 #include "studies/runner/results/summary.hpp"
 
@@ -20,8 +21,7 @@ namespace crushpad::studies {
 namespace {
 
 using core::Dimension;
-constexpr double lbf = core::lbf_in_newton;
-constexpr double in = core::inch_in_metre;
+using namespace us_units;
 constexpr double deg = core::pi / 180.0;
 
 // The setup keys a variant may override: restraint, cushion, pulse, bulkhead, and the spine model

@@ -7,6 +7,7 @@
 #include "structures/charts.hpp"
 #include "studies/runner/kinds/kind_pendulum_rig.hpp"
 #include "studies/runner/kinds/limit_checks.hpp"
+#include "studies/runner/kinds/us_units.hpp"
 #include "studies/runner/results/summary.hpp"
 #include "studies/runner/schema/study_file.hpp"
 
@@ -14,9 +15,7 @@ namespace crushpad::studies {
 namespace {
 
 namespace st = crushpad::structures;
-constexpr double in = core::inch_in_metre;
-constexpr double ft = core::foot_in_metre;
-constexpr double lbf = core::lbf_in_newton;
+using namespace us_units;
 constexpr double ksi = 1e3 * lbf / (in * in);
 constexpr double measured_top_rate = 4.75 * in;  // m/s, the faster of the seed's two shock tests (4.4)
 

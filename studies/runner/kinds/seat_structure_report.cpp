@@ -5,6 +5,7 @@
 #include "structures/charts.hpp"
 #include "studies/runner/kinds/kind_seat_structure.hpp"
 #include "studies/runner/kinds/limit_checks.hpp"
+#include "studies/runner/kinds/us_units.hpp"
 #include "studies/runner/results/summary.hpp"
 #include "studies/runner/schema/study_file.hpp"
 
@@ -13,8 +14,7 @@ namespace {
 
 using structures::Formulation;
 using structures::SeatStructureResult;
-constexpr double in = core::inch_in_metre;
-constexpr double lbf = core::lbf_in_newton;
+using namespace us_units;
 constexpr const char* node_names[5] = {"rear mid-leg", "rear top (hinge 2)", "pan middle", "front top (hinge 3)", "loaded node (front mid-leg)"};
 
 std::string stem(Formulation f) { return std::string(structures::formulation_name(f)); }

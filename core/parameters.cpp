@@ -77,6 +77,13 @@ constexpr EnumName<ValueType> type_names[] = {
     {ValueType::Quantities, "array of quantities"},
     {ValueType::Tables, "array of tables"},
 };
+
+// Sets one end of a key's range (lower or upper) and gives the key back to chain on: the four
+// bound setters in one place.
+ParameterInfo& set_bound(ParameterInfo& info, std::optional<Bound>& side, Bound bound) {
+    side = bound;
+    return info;
+}
 }  // namespace
 
 std::string type_name(ValueType type) { return std::string(enum_name(type_names, type)); }
@@ -98,22 +105,10 @@ ParameterInfo& ParameterInfo::make_optional() {
     default_literal.reset();
     return *this;
 }
-ParameterInfo& ParameterInfo::above(double v) {
-    lower = Bound{v, false};
-    return *this;
-}
-ParameterInfo& ParameterInfo::at_least(double v) {
-    lower = Bound{v, true};
-    return *this;
-}
-ParameterInfo& ParameterInfo::below(double v) {
-    upper = Bound{v, false};
-    return *this;
-}
-ParameterInfo& ParameterInfo::at_most(double v) {
-    upper = Bound{v, true};
-    return *this;
-}
+ParameterInfo& ParameterInfo::above(double v) { return set_bound(*this, lower, {v, false}); }
+ParameterInfo& ParameterInfo::at_least(double v) { return set_bound(*this, lower, {v, true}); }
+ParameterInfo& ParameterInfo::below(double v) { return set_bound(*this, upper, {v, false}); }
+ParameterInfo& ParameterInfo::at_most(double v) { return set_bound(*this, upper, {v, true}); }
 ParameterInfo& ParameterInfo::one_of(std::vector<std::string> allowed) {
     choices = std::move(allowed);
     return *this;
@@ -149,11 +144,12 @@ std::string ParameterInfo::valid_text() const {
     return out;
 }
 
-ParameterInfo& ParameterList::add(std::string path, ValueType type, std::string doc) {
+ParameterInfo& ParameterList::add(std::string path, ValueType type, std::string doc, Dimension dimension) {
     if (find(path)) throw Error("schema: key '" + path + "' declared twice");
     ParameterInfo& k = keys_.emplace_back();
     k.path = std::move(path);
     k.type = type;
+    k.dimension = dimension;
     k.doc = std::move(doc);
     return k;
 }
@@ -162,16 +158,12 @@ ParameterInfo& ParameterList::integer(std::string path, std::string doc) { retur
 ParameterInfo& ParameterList::boolean(std::string path, std::string doc) { return add(std::move(path), ValueType::Bool, std::move(doc)); }
 ParameterInfo& ParameterList::string(std::string path, std::string doc) { return add(std::move(path), ValueType::String, std::move(doc)); }
 ParameterInfo& ParameterList::quantity(std::string path, Dimension dimension, std::string doc) {
-    ParameterInfo& k = add(std::move(path), ValueType::Quantity, std::move(doc));
-    k.dimension = dimension;
-    return k;
+    return add(std::move(path), ValueType::Quantity, std::move(doc), dimension);
 }
 ParameterInfo& ParameterList::numbers(std::string path, std::string doc) { return add(std::move(path), ValueType::Numbers, std::move(doc)); }
 ParameterInfo& ParameterList::strings(std::string path, std::string doc) { return add(std::move(path), ValueType::Strings, std::move(doc)); }
 ParameterInfo& ParameterList::quantities(std::string path, Dimension dimension, std::string doc) {
-    ParameterInfo& k = add(std::move(path), ValueType::Quantities, std::move(doc));
-    k.dimension = dimension;
-    return k;
+    return add(std::move(path), ValueType::Quantities, std::move(doc), dimension);
 }
 ParameterInfo& ParameterList::tables(std::string path, ParameterList item_schema, std::string doc) {
     ParameterInfo& k = add(std::move(path), ValueType::Tables, std::move(doc));
@@ -232,6 +224,21 @@ std::string did_you_mean(std::string_view word, const std::vector<std::string>& 
     return near.empty() ? std::string() : "; did you mean '" + near + "'?";
 }
 
+std::string name_list(const std::vector<std::string>& names) {
+    std::string list;
+    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+    return list;
+}
+
+
+ParameterInfo number_in_range(std::string path, std::string doc, double lower, double upper, bool log_scale) {
+    ParameterInfo info;
+    info.path = std::move(path);
+    info.doc = std::move(doc);
+    info.at_least(lower).at_most(upper);
+    info.log_scale = log_scale;
+    return info;
+}
 
 ParameterInfo& ParameterInfo::make_required() {
     optional = false;

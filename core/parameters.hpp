@@ -102,6 +102,10 @@ struct ParameterInfo {
     std::string choice_problem(const std::string& text) const;
 };
 
+/// A Number key in [lower, upper] (both allowed) with its log-scale hint: the declaration of a
+/// plain numeric parameter of a model built in code (a closed form, a surrogate's input).
+ParameterInfo number_in_range(std::string path, std::string doc, double lower, double upper, bool log_scale);
+
 /// The ordered keys of a model or study kind (or of the items of a group).
 class ParameterList {
 public:
@@ -124,7 +128,7 @@ public:
     const ParameterInfo* find(std::string_view path) const;
 
 private:
-    ParameterInfo& add(std::string path, ValueType type, std::string doc);
+    ParameterInfo& add(std::string path, ValueType type, std::string doc, Dimension dimension = Dimension::Dimensionless);
     std::deque<ParameterInfo> keys_;  // deque: adders return references that stay valid
 };
 
@@ -159,6 +163,8 @@ std::string nearest(std::string_view word, const std::vector<std::string>& candi
 /// The suggestion of an "unknown name" message: "; did you mean 'x'?" with x = nearest(word,
 /// candidates), or "" when none is close.
 std::string did_you_mean(std::string_view word, const std::vector<std::string>& candidates);
+/// Names as an "unknown name" message lists them: "a, b, c" ("" for none).
+std::string name_list(const std::vector<std::string>& names);
 
 /// A choice as compared: lower case, without spaces ("36 MS" -> "36ms").
 std::string canonical_choice(std::string_view text);

@@ -134,10 +134,8 @@ const std::vector<Material>& material_presets() {
 Material material_preset(std::string_view name) {
     for (const Material& m : material_presets())
         if (m.name == name) return m;
-    std::string names;
-    for (const auto& n : material_preset_names()) names += (names.empty() ? "" : ", ") + n;
-    throw Error("material preset \"" + std::string(name) + "\" is not known: use one of " + names +
-                ", or give the material's kind and parameters");
+    throw Error("material preset \"" + std::string(name) + "\" is not known: use one of " +
+                core::name_list(material_preset_names()) + ", or give the material's kind and parameters");
 }
 
 std::vector<std::string> material_preset_names() {

@@ -59,24 +59,19 @@ core::ModelOutput FunctionModel::outputs(std::map<std::string, double> scalars) 
 core::ParameterInfo FunctionModel::parameter(const std::string& key) const {
     std::vector<std::string> known;
     for (const Parameter& p : parameters_) {
+        if (p.key == key && p.choices.empty()) return core::number_in_range(p.key, p.doc, p.lower, p.upper, p.log);
         if (p.key == key) {
             core::ParameterInfo info;
             info.path = p.key;
             info.doc = p.doc;
-            if (!p.choices.empty()) {
-                info.type = core::ValueType::String;
-                info.choices = p.choices;
-                return info;
-            }
-            info.at_least(p.lower).at_most(p.upper);
-            info.log_scale = p.log;
+            info.type = core::ValueType::String;
+            info.choices = p.choices;
             return info;
         }
         known.push_back(p.key);
     }
-    std::string list;
-    for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
-    throw core::ParameterError(key, "unknown parameter of '" + label_ + "'" + core::did_you_mean(key, known) + " (parameters: " + list + ")");
+    throw core::ParameterError(key, "unknown parameter of '" + label_ + "'" + core::did_you_mean(key, known) +
+                                        " (parameters: " + core::name_list(known) + ")");
 }
 
 std::vector<std::pair<std::string, core::ParameterInfo>> FunctionModel::parameters() const {

@@ -28,19 +28,11 @@ SurrogateModel::SurrogateModel(std::string label, std::vector<Response> response
 core::ParameterInfo SurrogateModel::parameter(const std::string& key) const {
     std::vector<std::string> names;
     for (const doe::InputVariable& v : space_.variables) {
-        if (v.name == key) {
-            core::ParameterInfo info;
-            info.path = key;
-            info.doc = "input of the fitted surface (" + v.unit + ")";
-            info.at_least(v.lo).at_most(v.hi);
-            info.log_scale = v.log;
-            return info;
-        }
+        if (v.name == key) return core::number_in_range(key, "input of the fitted surface (" + v.unit + ")", v.lo, v.hi, v.log);
         names.push_back(v.name);
     }
-    std::string list;
-    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
-    throw core::ParameterError(key, "not an input of the surrogate '" + label_ + "'" + core::did_you_mean(key, names) + " (inputs: " + list + ")");
+    throw core::ParameterError(key, "not an input of the surrogate '" + label_ + "'" + core::did_you_mean(key, names) +
+                                        " (inputs: " + core::name_list(names) + ")");
 }
 
 std::vector<std::pair<std::string, core::ParameterInfo>> SurrogateModel::parameters() const {

@@ -22,7 +22,6 @@ std::string join(const std::vector<std::string>& items) {
     return out.empty() ? "none" : out;
 }
 
-
 // Error unless the model gives the response; `user` says who asks ("constraint 'HIC <= 1000'").
 void require_response(const core::Model& m, const std::string& name, const std::string& user) {
     std::vector<std::string> names;
@@ -113,23 +112,6 @@ Constraint Constraint::injury(const std::string& criterion, core::Occupant occup
     return c;
 }
 
-Constraint& Constraint::labelled(std::string l) {
-    label = std::move(l);
-    return *this;
-}
-Constraint& Constraint::in_cases(std::vector<std::string> cases) {
-    load_cases = std::move(cases);
-    return *this;
-}
-Constraint& Constraint::scaled(double s) {
-    scale = s;
-    return *this;
-}
-Constraint& Constraint::on_response(std::string r) {
-    response = std::move(r);
-    return *this;
-}
-
 Objective Objective::minimize(std::string response, Aggregation a) {
     Objective o;
     o.name = std::move(response);
@@ -146,14 +128,6 @@ Objective Objective::minimize_variable(std::string variable) {
     o.name = std::move(variable);
     o.of_variable = true;
     return o;
-}
-Objective& Objective::in_cases(std::vector<std::string> cases) {
-    load_cases = std::move(cases);
-    return *this;
-}
-Objective& Objective::scaled(double s) {
-    scale = s;
-    return *this;
 }
 
 // ---- Problem ----

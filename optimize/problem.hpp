@@ -17,6 +17,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/criteria.hpp"
@@ -66,10 +67,11 @@ struct Constraint {
     /// limit from core::injury_limits: HIC 1000 / 1500 lbf adult, HIC 1200 / 300 lbf child.
     static Constraint injury(const std::string& criterion, core::Occupant occupant);
 
-    Constraint& labelled(std::string l);
-    Constraint& in_cases(std::vector<std::string> cases);
-    Constraint& scaled(double s);
-    Constraint& on_response(std::string r);  ///< an injury constraint on another response (hic36)
+    Constraint& labelled(std::string l) { label = std::move(l); return *this; }
+    Constraint& in_cases(std::vector<std::string> cases) { load_cases = std::move(cases); return *this; }
+    Constraint& scaled(double s) { scale = s; return *this; }
+    /// An injury constraint on another response (hic36).
+    Constraint& on_response(std::string r) { response = std::move(r); return *this; }
 };
 
 /// What is minimised (or maximised): a model response aggregated over load cases, or a variable's
@@ -85,8 +87,8 @@ struct Objective {
     static Objective minimize(std::string response, Aggregation a = Aggregation::Worst);
     static Objective maximize_response(std::string response, Aggregation a = Aggregation::Worst);
     static Objective minimize_variable(std::string variable);
-    Objective& in_cases(std::vector<std::string> cases);
-    Objective& scaled(double s);
+    Objective& in_cases(std::vector<std::string> cases) { load_cases = std::move(cases); return *this; }
+    Objective& scaled(double s) { scale = s; return *this; }
 };
 
 class Problem {

@@ -45,21 +45,6 @@ Variable Variable::categorical(std::string name, std::vector<Option> options) {
     return v;
 }
 
-Variable& Variable::named(std::string n) {
-    name = std::move(n);
-    return *this;
-}
-
-Variable& Variable::starting_at(double value) {
-    start = value;
-    return *this;
-}
-
-Variable& Variable::in_unit(std::string u) {
-    unit = std::move(u);
-    return *this;
-}
-
 int Variable::count() const {
     switch (kind) {
         case VariableKind::Continuous: return 0;

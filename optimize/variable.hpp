@@ -14,6 +14,7 @@
 //   problem.add_variable(Variable::choice("seat.cushion", {"rigid", "baseline", "soft"}));
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/model.hpp"
@@ -53,9 +54,9 @@ struct Variable {
     /// Options that each set what they list.
     static Variable categorical(std::string name, std::vector<Option> options);
 
-    Variable& named(std::string n);
-    Variable& starting_at(double value);
-    Variable& in_unit(std::string u);
+    Variable& named(std::string n) { name = std::move(n); return *this; }
+    Variable& starting_at(double value) { start = value; return *this; }
+    Variable& in_unit(std::string u) { unit = std::move(u); return *this; }
 
     /// Number of values a discrete variable takes (options, or upper - lower + 1); 0 for continuous.
     int count() const;

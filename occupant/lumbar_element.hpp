@@ -39,23 +39,27 @@ Block<S> inverse(const Block<S>& m) {
     return r;
 }
 
-template <class S>
-Block<S> multiply(const Block<S>& a, const Block<S>& b) {
+/// op(a) b, where op(a)(i, k) = a[Row * i + Col * k]: (Row, Col) = (3, 1) reads a, (1, 3) its
+/// transpose. One kernel for both products (the same sums in the same order as written out).
+template <int Row, int Col, class S>
+Block<S> strided_product(const Block<S>& a, const Block<S>& b) {
     Block<S> r;
     for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j)
-            r[3 * i + j] = a[3 * i] * b[j] + a[3 * i + 1] * b[3 + j] + a[3 * i + 2] * b[6 + j];
+            r[3 * i + j] = a[Row * i] * b[j] + a[Row * i + Col] * b[3 + j] + a[Row * i + 2 * Col] * b[6 + j];
     return r;
+}
+
+/// a b
+template <class S>
+Block<S> multiply(const Block<S>& a, const Block<S>& b) {
+    return strided_product<3, 1>(a, b);
 }
 
 /// a' b
 template <class S>
 Block<S> multiply_transposed(const Block<S>& a, const Block<S>& b) {
-    Block<S> r;
-    for (int i = 0; i < 3; ++i)
-        for (int j = 0; j < 3; ++j)
-            r[3 * i + j] = a[i] * b[j] + a[3 + i] * b[3 + j] + a[6 + i] * b[6 + j];
-    return r;
+    return strided_product<1, 3>(a, b);
 }
 
 template <class S>

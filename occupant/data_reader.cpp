@@ -8,6 +8,16 @@
 
 namespace crushpad::occupant {
 
+toml::table parse_data_file(const std::filesystem::path& file) {
+    try {
+        return toml::parse_file(file.string());
+    } catch (const toml::parse_error& e) {
+        std::ostringstream s;
+        s << file.string() << ":" << e.source().begin.line << ": TOML syntax error: " << e.description();
+        throw Error(s.str());
+    }
+}
+
 const toml::table& DataReader::table(const std::string& path) const {
     const toml::node* n = root_.at_path(path).node();
     if (!n || !n->is_table()) fail(path, "missing table [" + path + "]");

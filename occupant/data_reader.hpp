@@ -10,6 +10,9 @@
 
 namespace crushpad::occupant {
 
+/// The data file parsed; an Error "FILE:LINE: TOML syntax error: WHAT" when it is not TOML.
+toml::table parse_data_file(const std::filesystem::path& file);
+
 class DataReader {
 public:
     DataReader(const std::filesystem::path& file, const toml::table& root) : file_(file), root_(root) {}

@@ -93,15 +93,7 @@ double Dummy::total_mass() const {
 }
 
 Dummy load_dummy(const std::filesystem::path& file) {
-    toml::table root;
-    try {
-        root = toml::parse_file(file.string());
-    } catch (const toml::parse_error& e) {
-        std::ostringstream s;
-        s << file.string() << ":" << e.source().begin.line << ": TOML syntax error: "
-          << e.description();
-        throw Error(s.str());
-    }
+    const toml::table root = parse_data_file(file);
     const Reader r(file, root);
     Dummy d;
     d.file = file;

@@ -94,14 +94,7 @@ using Reader = DataReader;
 }  // namespace
 
 LumbarColumnData load_lumbar_column(const std::filesystem::path& file) {
-    toml::table root;
-    try {
-        root = toml::parse_file(file.string());
-    } catch (const toml::parse_error& e) {
-        std::ostringstream s;
-        s << file.string() << ": " << e.description() << " (line " << e.source().begin.line << ")";
-        throw Error(s.str());
-    }
+    const toml::table root = parse_data_file(file);
     const Reader r(file, root);
     LumbarColumnData d;
     d.file = file;

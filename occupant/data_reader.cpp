@@ -8,9 +8,9 @@
 
 namespace crushpad::occupant {
 
-toml::table parse_data_file(const std::filesystem::path& file) {
+DataReader::DataReader(const std::filesystem::path& file) : file_(file) {
     try {
-        return toml::parse_file(file.string());
+        root_ = toml::parse_file(file.string());
     } catch (const toml::parse_error& e) {
         std::ostringstream s;
         s << file.string() << ":" << e.source().begin.line << ": TOML syntax error: " << e.description();

@@ -10,13 +10,13 @@
 
 namespace crushpad::occupant {
 
-/// The data file parsed; an Error "FILE:LINE: TOML syntax error: WHAT" when it is not TOML.
-toml::table parse_data_file(const std::filesystem::path& file);
-
 class DataReader {
 public:
-    DataReader(const std::filesystem::path& file, const toml::table& root) : file_(file), root_(root) {}
+    /// Parses the file: an Error "FILE:LINE: TOML syntax error: WHAT" when it is not TOML.
+    explicit DataReader(const std::filesystem::path& file);
 
+    /// Whether the file gives the key (for optional keys).
+    bool has(const std::string& path) const { return root_.at_path(path).node() != nullptr; }
     /// The table at path; Error when it is missing.
     const toml::table& table(const std::string& path) const;
     /// A number within [min, max] ([min, max) with open_max), unit for the message.
@@ -32,7 +32,7 @@ public:
 
 private:
     std::filesystem::path file_;
-    const toml::table& root_;
+    toml::table root_;
 };
 
 }  // namespace crushpad::occupant

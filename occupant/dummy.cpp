@@ -93,8 +93,7 @@ double Dummy::total_mass() const {
 }
 
 Dummy load_dummy(const std::filesystem::path& file) {
-    const toml::table root = parse_data_file(file);
-    const Reader r(file, root);
+    const Reader r(file);
     Dummy d;
     d.file = file;
     d.name = r.text("name");
@@ -143,7 +142,7 @@ Dummy load_dummy(const std::filesystem::path& file) {
         d.parameters.add(std::string("lumbar.") + l.key, r.number(std::string("lumbar.") + l.key, l.min, l.max, l.unit),
                          l.min, l.max, l.unit,
                          std::string("lumbar spine column, default from ") + file.filename().string());
-    if (root.at_path("lumbar.column").node()) {
+    if (r.has("lumbar.column")) {
         d.lumbar_column = r.text("lumbar.column");
         if (d.lumbar_column.empty() || d.lumbar_column.find('/') != std::string::npos ||
             d.lumbar_column.find("..") != std::string::npos)

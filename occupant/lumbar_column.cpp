@@ -94,8 +94,7 @@ using Reader = DataReader;
 }  // namespace
 
 LumbarColumnData load_lumbar_column(const std::filesystem::path& file) {
-    const toml::table root = parse_data_file(file);
-    const Reader r(file, root);
+    const Reader r(file);
     LumbarColumnData d;
     d.file = file;
     d.name = r.text("name");

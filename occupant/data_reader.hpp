@@ -12,8 +12,11 @@ namespace crushpad::occupant {
 
 class DataReader {
 public:
-    DataReader(const std::filesystem::path& file, const toml::table& root) : file_(file), root_(root) {}
+    /// Parses the file: an Error "FILE:LINE: TOML syntax error: WHAT" when it is not TOML.
+    explicit DataReader(const std::filesystem::path& file);
 
+    /// Whether the file gives the key (for optional keys).
+    bool has(const std::string& path) const { return root_.at_path(path).node() != nullptr; }
     /// The table at path; Error when it is missing.
     const toml::table& table(const std::string& path) const;
     /// A number within [min, max] ([min, max) with open_max), unit for the message.
@@ -29,7 +32,7 @@ public:
 
 private:
     std::filesystem::path file_;
-    const toml::table& root_;
+    toml::table root_;
 };
 
 }  // namespace crushpad::occupant

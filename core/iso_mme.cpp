@@ -1,3 +1,4 @@
+#include "core/text.hpp"
 #include "core/iso_mme.hpp"
 
 #include <algorithm>
@@ -18,12 +19,7 @@ namespace fs = std::filesystem;
 constexpr std::string_view novalue = "NOVALUE";
 constexpr int key_width = 28;  // "Channel code                :" as labs write it
 
-std::string_view trim(std::string_view s) {
-    const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
-    while (!s.empty() && space(s.front())) s.remove_prefix(1);
-    while (!s.empty() && space(s.back())) s.remove_suffix(1);
-    return s;
-}
+std::string_view trim(std::string_view s) { return trim_blanks(s); }
 
 bool iequals(std::string_view a, std::string_view b) {
     return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {

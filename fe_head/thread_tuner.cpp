@@ -29,7 +29,7 @@ void ThreadTuner::start_block() {
 void ThreadTuner::cycle_done() {
     (current_ == max_ ? cycles_full_ : cycles_single_) += 1;
     if (!adaptive_) return;
-    ++cycles_in_block_;
+    if (++cycles_in_block_ < 2) return;  // no block ends before 2 cycles: spare the clock
     const double elapsed = clock_() - block_start_;
     const bool enough = (cycles_in_block_ >= block_cycles && elapsed >= block_seconds) ||
                         (cycles_in_block_ >= 2 && elapsed >= long_block_seconds);

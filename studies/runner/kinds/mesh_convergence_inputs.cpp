@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <set>
 
+#include "core/text.hpp"
 #include "core/units.hpp"
 #include "studies/runner/results/summary.hpp"
 
@@ -49,16 +50,12 @@ Schema mesh_convergence_schema() {
 
 namespace {
 
-std::string trim(std::string s) {
-    const auto b = s.find_first_not_of(" \t"), e = s.find_last_not_of(" \t");
-    return b == std::string::npos ? "" : s.substr(b, e - b + 1);
-}
-
 // One "key = value" of a variant's set: a number (with the key's unit) or a choice.
 void add_setting(const ModelStudy& model, const std::string& text, core::ParameterPoint& point) {
     const auto eq = text.find('=');
     if (eq == std::string::npos) throw Error("\"" + text + "\" is not \"key = value\"");
-    const std::string key = trim(text.substr(0, eq)), value = trim(text.substr(eq + 1));
+    const std::string key(core::trim_blanks(std::string_view(text).substr(0, eq)));
+    const std::string value(core::trim_blanks(std::string_view(text).substr(eq + 1)));
     const core::ParameterInfo info = model.model->parameter(key);  // ParameterError for an unknown key
     if (info.numeric())
         point.numbers.emplace_back(key, core::parse_quantity(value, model.key(key).dimension));
